@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.16)
+project(quadpart VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Feature-aware partitioning of quadrilateral meshes (header-only)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADPART_BUILD_EXAMPLES   "Build the command-line tool and examples" ON)
+option(QUADPART_BUILD_TESTS      "Build the Boost.Test suites" ON)
+option(QUADPART_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(QUADPART_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH
+    "Folder with the real quad meshes used by tests and benchmarks")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# CGAL is header-only since 5.0; it brings Boost and GMP/MPFR.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(quadpart INTERFACE)
+add_library(quadpart::quadpart ALIAS quadpart)
+target_compile_features(quadpart INTERFACE cxx_std_17)
+target_include_directories(quadpart INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(quadpart INTERFACE CGAL::CGAL Boost::graph Eigen3::Eigen)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/quadpart DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS quadpart EXPORT quadpartTargets)
+install(EXPORT quadpartTargets NAMESPACE quadpart::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
+configure_package_config_file(cmake/quadpartConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/quadpartConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/quadpartConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES "${CMAKE_BINARY_DIR}/quadpartConfig.cmake"
+              "${CMAKE_BINARY_DIR}/quadpartConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/quadpart)
+
+if(QUADPART_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(QUADPART_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(QUADPART_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

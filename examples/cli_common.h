@@ -1,0 +1,46 @@
+// Small helpers of the command-line tool: output folders, JSON files, shapes.
+#ifndef QUADPART_EXAMPLES_CLI_COMMON_H
+#define QUADPART_EXAMPLES_CLI_COMMON_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/write_polygon_soup.h>
+#include <quadpart/mesh/make_quad_meshes.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+namespace cli {
+
+inline void make_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw quadpart::Error("cannot create output folder '" + dir + "': " + ec.message());
+}
+
+inline void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+  quadpart::internal::write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+}
+
+inline void write_off(const std::string& path, const quadpart::Polygon_soup& soup) { quadpart::write_off(path, soup); }
+
+//! The shapes of `quadpart generate` (k = 0: the shape's default resolution).
+inline quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
+  using namespace quadpart;
+  if (k < 0) throw Invalid_parameter("--k must be at least 0");
+  if (shape == "box") return make_subdivided_box(k ? k : 8);
+  if (shape == "grid") return make_open_grid(k ? k : 10, k ? k : 10);
+  if (shape == "torus") return make_structured_torus(k ? 2 * k : 24, k ? k : 12);
+  if (shape == "lshape") return make_l_shape(k ? k : 2);
+  if (shape == "cross") return make_voxel_cross(k ? k : 2);
+  if (shape == "sample") return make_voxel_cross(2);
+  throw Invalid_parameter("unknown shape '" + shape + "' (box, grid, torus, lshape, cross, sample)");
+}
+
+} // namespace cli
+
+#endif

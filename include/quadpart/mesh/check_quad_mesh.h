@@ -1,0 +1,112 @@
+//! \file mesh/check_quad_mesh.h
+//! Validation of the input (thesis 1.1.3; DESIGN.md "Exit 2 / Invalid_input").
+//!
+//! \code
+//!   auto report = quadpart::check_quad_mesh(mesh);          // never throws on bad input
+//!   quadpart::require_quad_mesh(mesh);                      // throws Invalid_input
+//!   quadpart::Quad_mesh q = quadpart::make_quad_mesh(mesh); // validated index form
+//! \endcode
+#ifndef QUADPART_MESH_CHECK_QUAD_MESH_H
+#define QUADPART_MESH_CHECK_QUAD_MESH_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/mesh/face_graph_soup.h>
+#include <quadpart/mesh/internal/analyse_soup.h>
+#include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_mesh_report.h>
+#include <quadpart/mesh/quad_topology.h>
+#include <quadpart/parameters.h>
+
+#include <algorithm>
+#include <type_traits>
+
+namespace quadpart {
+
+//! Checks a polygon soup. Never throws on bad input: the report says what is wrong.
+inline Quad_mesh_report check_quad_mesh(const Polygon_soup& soup) {
+  return internal::analyse_polygon_soup(soup, nullptr);
+}
+
+//! Checks any FaceGraph (vertex and face indices in the order of `vertices(g)`,
+//! `faces(g)`). \param np optional `vertex_point_map`
+template <typename FaceGraph, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Polygon_soup>::value>>
+Quad_mesh_report check_quad_mesh(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
+  return check_quad_mesh(face_graph_to_soup(g, np).soup);
+}
+
+//! Throws `Invalid_input` with the report's message unless the input is admissible.
+inline void require_quad_mesh(const Polygon_soup& soup) {
+  Quad_mesh_report r = check_quad_mesh(soup);
+  if (!r.valid) throw Invalid_input(r.message);
+}
+
+template <typename FaceGraph, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Polygon_soup>::value>>
+void require_quad_mesh(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
+  require_quad_mesh(face_graph_to_soup(g, np).soup);
+}
+
+//! The validated index form of a soup; throws `Invalid_input` naming the first
+//! offending element. `report`, when given, receives the full report.
+//! Each face's corners are rotated to start at its smallest vertex index, so that the
+//! topology (and every result) does not depend on where a mesh type starts a face.
+inline Quad_mesh make_quad_mesh(Polygon_soup soup, Quad_mesh_report* report = nullptr) {
+  for (auto& poly : soup.polygons)
+    if (!poly.empty()) std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());
+  Quad_mesh m;
+  Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology);
+  if (report) *report = r;
+  if (!r.valid) throw Invalid_input(r.message);
+  m.points = std::move(soup.points);
+  return m;
+}
+
+//! The validated index form of a FaceGraph, with the descriptors of its indices:
+//! `halfedges[h]` is the FaceGraph halfedge of topology halfedge h (boundary ones too),
+//! so results on indices go back through the caller's property maps.
+namespace internal {
+// `edge(h, g)` found by argument-dependent lookup, outside the member named edge.
+template <typename FaceGraph, typename H>
+auto edge_of(H h, const FaceGraph& g) { return edge(h, g); }
+} // namespace internal
+
+template <typename FaceGraph>
+struct Indexed_quad_mesh {
+  using Traits = boost::graph_traits<FaceGraph>;
+  Quad_mesh mesh;
+  std::vector<typename Traits::vertex_descriptor> vertices;
+  std::vector<typename Traits::face_descriptor> faces;
+  std::vector<typename Traits::halfedge_descriptor> halfedges;
+  typename Traits::edge_descriptor edge(index_t e, const FaceGraph& g) const {
+    return internal::edge_of(halfedges[mesh.topology.edge_halfedge(e)], g);
+  }
+};
+
+template <typename FaceGraph, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Polygon_soup>::value>>
+Indexed_quad_mesh<FaceGraph> make_quad_mesh(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
+  auto ig = face_graph_to_soup(g, np);
+  // make_quad_mesh(soup) starts every face at its smallest vertex: do the same to
+  // the halfedge lists so that topology halfedge 4f+k maps to face_halfedges[f][k].
+  for (std::size_t f = 0; f < ig.soup.polygons.size(); ++f) {
+    auto& poly = ig.soup.polygons[f];
+    std::size_t s = static_cast<std::size_t>(std::min_element(poly.begin(), poly.end()) - poly.begin());
+    std::rotate(ig.face_halfedges[f].begin(), ig.face_halfedges[f].begin() + s, ig.face_halfedges[f].end());
+  }
+  Indexed_quad_mesh<FaceGraph> out;
+  out.mesh = make_quad_mesh(std::move(ig.soup));
+  out.vertices = std::move(ig.vertices);
+  out.faces = std::move(ig.faces);
+  const Quad_topology& t = out.mesh.topology;
+  out.halfedges.resize(t.num_halfedges());
+  for (index_t f = 0; f < t.num_faces(); ++f)
+    for (int k = 0; k < 4; ++k) out.halfedges[4 * f + k] = ig.face_halfedges[f][k];
+  for (index_t h = 4 * t.num_faces(); h < t.num_halfedges(); ++h)
+    out.halfedges[h] = opposite(out.halfedges[t.twin(h)], g);
+  return out;
+}
+
+} // namespace quadpart
+
+#endif

@@ -1,0 +1,35 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(OpenMesh REQUIRED CONFIG)  # not CGAL's FindOpenMesh module
+
+# One Boost.Test executable for the whole library: every CGAL translation unit costs
+# 15 s or more to compile, so the suites share a binary and run as separate CTest
+# tests (one per top-level suite).
+file(GLOB_RECURSE QUADPART_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/structure/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/tracing/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/layout/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_executable(quadpart_tests test_main.cpp ${QUADPART_TEST_SOURCES})
+target_link_libraries(quadpart_tests PRIVATE quadpart::quadpart Boost::unit_test_framework OpenMeshCore)
+target_include_directories(quadpart_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(quadpart_tests PRIVATE BOOST_TEST_DYN_LINK
+  QUADPART_DATA_DIR="${QUADPART_DATA_DIR}"
+  QUADPART_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+# Each top-level suite is its own CTest test.
+set(QUADPART_TEST_SUITES mesh geometry structure io)
+foreach(suite IN LISTS QUADPART_TEST_SUITES)
+  add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
+endforeach()
+# A suite that a helper adds later must be listed here too: guard against forgetting.
+add_test(NAME all_suites_listed COMMAND ${CMAKE_COMMAND}
+  -DTEST_BINARY=$<TARGET_FILE:quadpart_tests> "-DSUITES=${QUADPART_TEST_SUITES}"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_suites.cmake)
+
+if(QUADPART_BUILD_EXAMPLES)
+  add_subdirectory(cli)
+endif()
+add_subdirectory(install_consumer)

@@ -1,0 +1,13 @@
+cmake_minimum_required(VERSION 3.16)
+# Fails when quadpart_tests holds a top-level suite that no CTest test runs.
+execute_process(COMMAND ${TEST_BINARY} --list_content OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+string(CONCAT listing "${out}" "${err}")
+string(REGEX MATCHALL "(^|\n)[A-Za-z_0-9]+\\*?" tops "${listing}")
+foreach(t IN LISTS tops)
+  string(STRIP "${t}" t)
+  string(REPLACE "*" "" t "${t}")
+  if(NOT t STREQUAL "" AND NOT t IN_LIST SUITES)
+    message(FATAL_ERROR "test suite '${t}' is not run by CTest: add it to QUADPART_TEST_SUITES in test/CMakeLists.txt")
+  endif()
+endforeach()
+message(STATUS "all suites listed: ${SUITES}")

@@ -1,0 +1,23 @@
+# The command-line tool, checked from outside as the acceptance checks do.
+set(QP $<TARGET_FILE:quadpart_cli>)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR})
+file(WRITE ${OUT}/triangle.off "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n4 0 1 2 3\n3 1 4 2\n")
+
+add_test(NAME cli_check_fandisk_json COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -P ${CMAKE_CURRENT_SOURCE_DIR}/check_json.cmake)
+add_test(NAME cli_check_triangle_message COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${OUT}/triangle.off
+  -DEXPECT_RC=2 -DEXPECT_TEXT=face\ 1 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_check_missing COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${OUT}/no_such_file.off
+  -DEXPECT_RC=2 -DEXPECT_TEXT=no_such_file.off -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_unknown_pipeline COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;nope\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=unknown\ pipeline
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_unknown_key COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;pf\;--set\;bogus=1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=unknown\ parameter
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_bad_value COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;pf\;--set\;alpha=abc\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=bad\ value
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
+set(QUADPART_CLI_TESTS cli_check_fandisk_json cli_check_triangle_message cli_check_missing
+    cli_partition_unknown_pipeline cli_partition_unknown_key cli_partition_bad_value cli_demo PARENT_SCOPE)

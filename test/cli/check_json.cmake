@@ -1,0 +1,11 @@
+# quadpart check MESH --json prints one JSON object with the README's counts.
+execute_process(COMMAND ${QP} check ${MESH} --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit ${rc}: ${err}")
+endif()
+string(JSON faces GET "${out}" faces)
+string(JSON evs GET "${out}" extraordinary_vertices)
+string(JSON valid GET "${out}" valid)
+if(NOT faces EQUAL 764 OR NOT evs EQUAL 30 OR NOT valid STREQUAL "ON")
+  message(FATAL_ERROR "unexpected counts: faces ${faces}, extraordinary_vertices ${evs}, valid ${valid}\n${out}")
+endif()

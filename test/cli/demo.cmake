@@ -1,0 +1,11 @@
+# The main job writes its outputs.
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${QP} demo --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit ${rc}\n${out}\n${err}")
+endif()
+foreach(f sample.off base_complex.ply separatrices.obj base_complex.json)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "demo did not write ${f}\n${out}")
+  endif()
+endforeach()

@@ -1,0 +1,17 @@
+# Runs the tool and checks its exit code and that stdout+stderr contain a text.
+if(NOT DEFINED ARGS)
+  set(ARGS check ${MESH})
+else()
+  # partition MESH must come right after the subcommand
+  list(GET ARGS 0 sub)
+  list(REMOVE_AT ARGS 0)
+  set(ARGS ${sub} ${MESH} ${ARGS})
+endif()
+execute_process(COMMAND ${QP} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "exit ${rc}, expected ${EXPECT_RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+string(FIND "${out}${err}" "${EXPECT_TEXT}" pos)
+if(pos EQUAL -1)
+  message(FATAL_ERROR "output does not name '${EXPECT_TEXT}'\nstdout: ${out}\nstderr: ${err}")
+endif()
