@@ -49,13 +49,20 @@ void require_quad_mesh(const FaceGraph& g, const NamedParameters& np = parameter
 
 //! The validated index form of a soup; throws `Invalid_input` naming the first
 //! offending element. `report`, when given, receives the full report.
-//! Each face's corners are rotated to start at its smallest vertex index, so that the
+//! Each face's corners are taken from its smallest vertex index on, so that the
 //! topology (and every result) does not depend on where a mesh type starts a face.
-inline Quad_mesh make_quad_mesh(Polygon_soup soup, Quad_mesh_report* report = nullptr) {
-  for (auto& poly : soup.polygons)
-    if (!poly.empty()) std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());
+inline Quad_mesh make_quad_mesh(const Polygon_soup& soup, Quad_mesh_report* report = nullptr) {
   Quad_mesh m;
-  Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology);
+  Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology, true);
+  if (report) *report = r;
+  if (!r.valid) throw Invalid_input(r.message);
+  m.points = soup.points;
+  return m;
+}
+
+inline Quad_mesh make_quad_mesh(Polygon_soup&& soup, Quad_mesh_report* report = nullptr) {
+  Quad_mesh m;
+  Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology, true);
   if (report) *report = r;
   if (!r.valid) throw Invalid_input(r.message);
   m.points = std::move(soup.points);

@@ -33,7 +33,10 @@ inline bool is_degenerate_quad(const Vec3& p0, const Vec3& p1, const Vec3& p2, c
 
 //! Validates `soup`; on success and when `topology` is not null, builds it.
 //! Returns the report; `report.valid` tells whether `topology` was built.
-inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topology* topology) {
+//! With `start_at_smallest`, each face's corners are taken from its smallest vertex
+//! index on (make_quad_mesh: results independent of where a mesh type starts a face).
+inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topology* topology,
+                                             bool start_at_smallest = false) {
   Quad_mesh_report r;
   const index_t nv = static_cast<index_t>(soup.points.size());
   const index_t nf = static_cast<index_t>(soup.polygons.size());
@@ -88,11 +91,17 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
 
   const index_t nh = offset[nf];
   std::vector<index_t> origin(nh), hface(nh);
-  for (index_t f = 0; f < nf; ++f)
-    for (index_t k = offset[f]; k < offset[f + 1]; ++k) {
-      origin[k] = soup.polygons[f][k - offset[f]];
-      hface[k] = f;
+  for (index_t f = 0; f < nf; ++f) {
+    const auto& poly = soup.polygons[f];
+    const index_t n = offset[f + 1] - offset[f];
+    index_t s0 = 0;
+    if (start_at_smallest)
+      s0 = static_cast<index_t>(std::min_element(poly.begin(), poly.end()) - poly.begin());
+    for (index_t k = 0; k < n; ++k) {
+      origin[offset[f] + k] = poly[(k + s0) % n];
+      hface[offset[f] + k] = f;
     }
+  }
   auto inext = [&](index_t h) { return h + 1 < offset[hface[h] + 1] ? h + 1 : offset[hface[h]]; };
   auto itarget = [&](index_t h) { return origin[inext(h)]; };
 
@@ -205,14 +214,14 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
 
   // Full halfedge arrays (interior then boundary).
   const index_t H = nh + nb;
-  std::vector<index_t> origin_all(H), twin_all(H), bnext(nb), bprev(nb);
-  std::copy(origin.begin(), origin.end(), origin_all.begin());
-  std::copy(twin.begin(), twin.end(), twin_all.begin());
+  std::vector<index_t> bnext(nb), bprev(nb);
+  origin.resize(H);
+  twin.resize(H);
   for (index_t b = 0; b < nb; ++b) {
     index_t h = b_of[b];
-    origin_all[nh + b] = itarget(h);
-    twin_all[nh + b] = h;
-    twin_all[h] = nh + b;
+    origin[nh + b] = itarget(h);
+    twin[nh + b] = h;
+    twin[h] = nh + b;
   }
   for (index_t b = 0; b < nb; ++b) {
     index_t to = origin[b_of[b]];  // target of boundary halfedge b
@@ -237,7 +246,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
     index_t o = start;
     do {
       ++orbit;
-      o = twin_all[aprev(o)];
+      o = twin[aprev(o)];
     } while (o != start && orbit <= count + 1);
     int expected = count + (b_out[v] != null_index ? 1 : 0);
     if (orbit != expected) {
@@ -256,7 +265,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   std::vector<index_t> edge_of(H, null_index), edge_he;
   for (index_t h = 0; h < H; ++h)
     if (edge_of[h] == null_index) {
-      edge_of[h] = edge_of[twin_all[h]] = static_cast<index_t>(edge_he.size());
+      edge_of[h] = edge_of[twin[h]] = static_cast<index_t>(edge_he.size());
       edge_he.push_back(h);
     }
   r.edges = edge_he.size();
@@ -281,7 +290,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
     return a;
   };
   for (index_t h = 0; h < nh; ++h)
-    if (twin[h] != null_index) {
+    if (twin[h] < nh) {  // an interior twin (boundary halfedges come after nh)
       index_t a = find(hface[h]), b = find(hface[twin[h]]);
       if (a != b) { if (a < b) comp[b] = a; else comp[a] = b; }
     }
@@ -317,7 +326,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   r.extraordinary_vertices += r.boundary_extraordinary_vertices;
   for (index_t e = 0; e < static_cast<index_t>(edge_he.size()); ++e) {
     index_t h = edge_he[e];
-    comp_chi[comp_id[hface[h < nh ? h : twin_all[h]]]] -= 1;
+    comp_chi[comp_id[hface[h < nh ? h : twin[h]]]] -= 1;
   }
   for (index_t f = 0; f < nf; ++f) comp_chi[comp_id[f]] += 1;
   {
@@ -354,8 +363,8 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   using A = Quad_topology_access;
   Quad_topology& t = *topology;
   A::set_sizes(t, nv, nf, ncomp);
-  A::origin(t) = std::move(origin_all);
-  A::twin(t) = std::move(twin_all);
+  A::origin(t) = std::move(origin);
+  A::twin(t) = std::move(twin);
   A::edge_of(t) = std::move(edge_of);
   A::bnext(t) = std::move(bnext);
   A::bprev(t) = std::move(bprev);
