@@ -43,6 +43,16 @@ BOOST_AUTO_TEST_CASE(missing_empty_and_unreadable_files) {
   BOOST_TEST(throws_naming(write_text("mesh.stl", "solid x\nendsolid x\n"), "mesh.stl"));
 }
 
+BOOST_AUTO_TEST_CASE(non_finite_coordinates_in_files_name_the_vertex) {
+  BOOST_TEST(throws_naming(write_text("nan.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 nan 0\n0 1 0\n4 0 1 2 3\n"), "vertex 2"));
+  BOOST_TEST(throws_naming(write_text("inf.obj", "v 0 0 0\nv 1 0 inf\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"), "vertex 1"));
+  BOOST_TEST(throws_naming(write_text("nan.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
+                                                 "property double y\nproperty double z\nelement face 1\n"
+                                                 "property list uchar int vertex_indices\nend_header\n"
+                                                 "0 0 0\n1 0 0\n1 1 0\nnan 1 0\n4 0 1 2 3\n"),
+                           "vertex 3"));
+}
+
 BOOST_AUTO_TEST_CASE(triangle_in_a_file_names_the_face) {
   std::string path = write_text("triangle.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n4 0 1 2 3\n3 1 4 2\n");
   Quad_mesh_report r = check_quad_mesh(read_polygon_soup(path));
