@@ -9,6 +9,7 @@
 // Exit codes: 0 success, 2 invalid input or arguments (one line naming the offending
 // element on stderr), 1 an unexpected internal error.
 #include "cli_common.h"
+#include "partition_command.h"
 
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>
@@ -182,20 +183,10 @@ int run_demo(const std::string& dir) {
   std::cout << "quadpart demo: bundled sample mesh (a Catmull-Clark refined voxel shape) -> " << mesh << "\n";
   int rc = run_check(mesh, false);
   if (rc != 0) return rc;
-  return run_base_complex(mesh, dir);
-}
-
-int run_partition(const std::string& path, const std::string& pipeline, const std::vector<std::string>& sets,
-                  bool fit, const std::string& dir) {
-  const auto& names = pipeline_names();
-  if (std::find(names.begin(), names.end(), pipeline) == names.end())
-    throw Invalid_parameter("unknown pipeline '" + pipeline + "' (mcg, emg, sc, pf, enum or bimonotone)");
-  Parameter_values params;
-  for (const std::string& s : sets) params.set(s);
-  params.require_used_by(pipeline, fit);
-  (void)path;
-  (void)dir;
-  throw Not_available("pipeline " + pipeline + " is not available yet");
+  rc = run_base_complex(mesh, dir);
+  if (rc != 0) return rc;
+  // The most complete pipeline built so far: speed-controlled motorcycle graph.
+  return cli::run_partition_command(mesh, "sc", {}, false, dir);
 }
 
 } // namespace
@@ -244,7 +235,7 @@ int main(int argc, char** argv) {
     if (*bc) return run_base_complex(mesh, out);
     if (*gen) return run_generate(shape, file, k);
     if (*demo) return run_demo(out);
-    if (*part) return run_partition(mesh, pipeline, sets, fit, out);
+    if (*part) return cli::run_partition_command(mesh, pipeline, sets, fit, out);
   } catch (const Invalid_input& e) {
     std::cerr << "quadpart: invalid input: " << e.what() << std::endl;
     return 2;

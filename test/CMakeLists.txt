@@ -20,7 +20,7 @@ target_compile_definitions(quadpart_tests PRIVATE BOOST_TEST_DYN_LINK
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # Each top-level suite is its own CTest test.
-set(QUADPART_TEST_SUITES mesh geometry structure io)
+set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout)
 foreach(suite IN LISTS QUADPART_TEST_SUITES)
   add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
 endforeach()

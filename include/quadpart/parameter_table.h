@@ -40,6 +40,8 @@ struct Parameter_spec {
 };
 
 //! DESIGN.md's parameter table (keys are stable; defaults may change with evidence).
+//! Deviation: `alpha` and `epsilon` also apply to mcg and emg, whose report.json gives
+//! `global_cost` G_W too (the table lists them for sc, pf and enum only).
 inline const std::vector<Parameter_spec>& parameter_table() {
   using K = Parameter_kind;
   static const std::vector<Parameter_spec> table = {
@@ -47,9 +49,9 @@ inline const std::vector<Parameter_spec>& parameter_table() {
        "edges with dihedral angle above it count as feature edges in report.json"},
       {"gamma", "gamma, 4.2.2.1", "-", K::real, "0.01", {}, {"sc", "pf"}, 1e-6, 1, {},
        "lowest particle speed of speed control"},
-      {"alpha", "alpha, 4.1", "-", K::real, "0.4", {}, {"sc", "pf", "enum"}, 0, HUGE_VAL, {},
+      {"alpha", "alpha, 4.1", "-", K::real, "0.4", {}, {"mcg", "emg", "sc", "pf", "enum"}, 0, HUGE_VAL, {},
        "weight of the flat-edge count D(W) in the path cost F(W) = -C(W) + alpha D(W)"},
-      {"epsilon", "epsilon, 4.1", "deg", K::real, "57.3", {}, {"sc", "pf", "enum"}, 0, 180, {},
+      {"epsilon", "epsilon, 4.1", "deg", K::real, "57.3", {}, {"mcg", "emg", "sc", "pf", "enum"}, 0, 180, {},
        "edges with dihedral angle at most epsilon count as flat in D(W)"},
       {"crease_angle", "T_psi, 3.3", "deg", K::real, "40", {}, {"emg", "bimonotone"}, 0, 180, {},
        "turning angle above which an EMG particle branches"},

@@ -19,5 +19,18 @@ add_test(NAME cli_partition_bad_value COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH
   -DARGS=partition\;--pipeline\;pf\;--set\;alpha=abc\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=bad\ value
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
-set(QUADPART_CLI_TESTS cli_check_fandisk_json cli_check_triangle_message cli_check_missing
-    cli_partition_unknown_pipeline cli_partition_unknown_key cli_partition_bad_value cli_demo PARENT_SCOPE)
+
+# partition on a real mesh: outputs, report.json keys, determinism (two runs).
+foreach(pipeline mcg emg sc)
+  add_test(NAME cli_partition_${pipeline} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DPIPELINE=${pipeline}
+    -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -DOUT=${OUT}/partition_${pipeline}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/partition.cmake)
+endforeach()
+add_test(NAME cli_partition_torus COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DSHAPE=torus -DOUT=${OUT}/torus
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/torus.cmake)
+add_test(NAME cli_partition_fit_not_yet COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;mcg\;--fit\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=not\ available
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_key_of_other_pipeline COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;mcg\;--set\;gamma=0.1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=no\ effect
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -1,6 +1,7 @@
 // Reading files: order and orientation kept, typed errors with the path.
 #include "common/mesh_types.h"
 
+#include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_polygon_soup.h>
@@ -101,6 +102,30 @@ BOOST_AUTO_TEST_CASE(writes_are_atomic) {
   BOOST_TEST(!in.good());
   for (const auto& entry : std::filesystem::directory_iterator(output_dir()))
     BOOST_TEST(entry.path().filename().string().rfind("atomic.txt.tmp", 0) != 0u);
+}
+
+BOOST_AUTO_TEST_CASE(edge_polylines_chain_between_junctions) {
+  // The 12 cube edges of a subdivided box, each k mesh edges long, end at the corners.
+  const int k = 3;
+  Quad_mesh m = make_quad_mesh(make_subdivided_box(k));
+  std::vector<double> theta = dihedral_angles(m);
+  std::vector<std::uint8_t> flag(m.topology.num_edges());
+  for (index_t e = 0; e < m.topology.num_edges(); ++e) flag[e] = theta[e] > 45 ? 1 : 0;
+  auto chains = edge_polylines(m.topology, flag);
+  BOOST_TEST(chains.size() == 12u);
+  for (const auto& c : chains) {
+    BOOST_TEST(c.size() == static_cast<std::size_t>(k + 1));
+    BOOST_TEST(m.topology.is_extraordinary(c.front()));
+    BOOST_TEST(m.topology.is_extraordinary(c.back()));
+  }
+  // A closed loop without junctions: the boundary of an open grid, one chain.
+  Quad_mesh g = make_quad_mesh(make_open_grid(3, 2));
+  std::vector<std::uint8_t> b(g.topology.num_edges());
+  for (index_t e = 0; e < g.topology.num_edges(); ++e) b[e] = g.topology.is_boundary_edge(e);
+  auto loop = edge_polylines(g.topology, b);
+  BOOST_TEST(loop.size() == 1u);
+  BOOST_TEST(loop[0].size() == 11u);  // 10 edges, closed
+  BOOST_TEST(loop[0].front() == loop[0].back());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -73,6 +73,50 @@ inline void write_polylines_obj(const std::string& path, const Quad_mesh& m,
   });
 }
 
+//! Chains the flagged edges (per edge id) into maximal polylines: each runs between
+//! vertices where other than two flagged edges meet (corners, T-junctions, ends);
+//! closed loops of degree-2 vertices start at their smallest vertex. Deterministic.
+inline std::vector<std::vector<index_t>> edge_polylines(const Quad_topology& t, const std::vector<std::uint8_t>& edge_flag) {
+  std::vector<int> degree(t.num_vertices(), 0);
+  for (index_t e = 0; e < t.num_edges(); ++e)
+    if (edge_flag[e]) { ++degree[t.edge_vertex(e, 0)]; ++degree[t.edge_vertex(e, 1)]; }
+  std::vector<char> used(t.num_edges(), 0);
+  std::vector<std::vector<index_t>> chains;
+  auto walk = [&](index_t o) {  // o: outgoing halfedge on an unused flagged edge
+    std::vector<index_t> chain{t.origin(o)};
+    for (;;) {
+      used[t.edge(o)] = 1;
+      index_t v = t.target(o);
+      chain.push_back(v);
+      if (degree[v] != 2) break;
+      index_t next = null_index, start = t.vertex_halfedge(v), q = start;
+      do {
+        if (edge_flag[t.edge(q)] && !used[t.edge(q)]) { next = q; break; }
+        q = t.rotate_ccw(q);
+      } while (q != start);
+      if (next == null_index) break;  // closed the loop
+      o = next;
+    }
+    chains.push_back(std::move(chain));
+  };
+  for (int pass = 0; pass < 2; ++pass)  // first from junctions and ends, then loops
+    for (index_t v = 0; v < t.num_vertices(); ++v) {
+      if (t.is_isolated(v) || degree[v] == 0 || (pass == 0 && degree[v] == 2)) continue;
+      index_t start = t.vertex_halfedge(v), q = start;
+      do {
+        if (edge_flag[t.edge(q)] && !used[t.edge(q)]) walk(q);
+        q = t.rotate_ccw(q);
+      } while (q != start);
+    }
+  return chains;
+}
+
+//! OBJ polylines of the patch boundaries (`edge_is_patch_boundary` per edge id).
+inline void write_layout_obj(const std::string& path, const Quad_mesh& m,
+                             const std::vector<std::uint8_t>& edge_is_patch_boundary) {
+  write_polylines_obj(path, m, edge_polylines(m.topology, edge_is_patch_boundary));
+}
+
 } // namespace quadpart
 
 #endif

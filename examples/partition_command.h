@@ -1,0 +1,168 @@
+// `quadpart partition`: runs a pipeline and writes report.json, patch_id.txt,
+// patches.ply, layout.obj and layout.json (DESIGN.md, "The command-line tool").
+#ifndef QUADPART_EXAMPLES_PARTITION_COMMAND_H
+#define QUADPART_EXAMPLES_PARTITION_COMMAND_H
+
+#include "cli_common.h"
+
+#include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/io/read_polygon_soup.h>
+#include <quadpart/io/write_patch_layout.h>
+#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/path_cost.h>
+#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/parameter_table.h>
+#include <quadpart/tracing/trace_motorcycle_graph.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace cli {
+
+using nlohmann::ordered_json;
+
+struct Partition_result {
+  quadpart::Motorcycle_graph graph;
+  quadpart::Patch_layout layout;
+  double global_cost = 0;
+  ordered_json stages = ordered_json::array();
+};
+
+inline double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+//! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs").
+inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
+                                                const std::string& pipeline, const quadpart::Parameter_values& params) {
+  using namespace quadpart;
+  Partition_result r;
+  if (pipeline == "mcg") {
+    r.graph = trace_motorcycle_graph(m);
+  } else if (pipeline == "emg") {
+    r.graph = trace_motorcycle_graph(m, {}, Constant_speed{}, Crease_branching(params.get_real("crease_angle", pipeline)));
+  } else if (pipeline == "sc") {
+    r.graph = trace_motorcycle_graph(m, {}, Speed_control(theta, params.get_real("gamma", pipeline)));
+  } else {
+    throw Not_available("pipeline " + pipeline + " is not available yet");
+  }
+  r.layout = compute_patch_layout(m, r.graph);
+  Path_cost_parameters cost{params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
+  r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
+  r.stages.push_back({{"name", "tracing"},
+                      {"global_cost", r.global_cost},
+                      {"paths", r.graph.num_paths()},
+                      {"patches", r.layout.num_patches()}});
+  return r;
+}
+
+inline ordered_json layout_json(const quadpart::Patch_layout& L) {
+  ordered_json patches = ordered_json::array();
+  for (std::size_t p = 0; p < L.patches.size(); ++p) {
+    const quadpart::Patch& P = L.patches[p];
+    ordered_json faces = ordered_json::array();
+    for (quadpart::index_t f : P.faces) faces.push_back({f, L.face_i[f], L.face_j[f]});
+    patches.push_back({{"id", p},
+                       {"structured", P.structured},
+                       {"a", P.a},
+                       {"b", P.b},
+                       {"corners", {P.corners[0], P.corners[1], P.corners[2], P.corners[3]}},
+                       {"from_annulus", P.from_annulus},
+                       {"faces", faces}});
+  }
+  ordered_json j;
+  j["schema_version"] = 1;
+  j["face_fields"] = {"face", "i", "j"};
+  j["corner_order"] = "grid points (0,0), (a,0), (a,b), (0,b)";
+  j["patches"] = patches;
+  return j;
+}
+
+inline int run_partition_command(const std::string& path, const std::string& pipeline,
+                                 const std::vector<std::string>& sets, bool fit, const std::string& dir) {
+  using namespace quadpart;
+  using Clock = std::chrono::steady_clock;
+  const auto& names = pipeline_names();
+  if (std::find(names.begin(), names.end(), pipeline) == names.end())
+    throw Invalid_parameter("unknown pipeline '" + pipeline + "' (mcg, emg, sc, pf, enum or bimonotone)");
+  Parameter_values params;
+  for (const std::string& s : sets) params.set(s);
+  params.require_used_by(pipeline, fit);
+  if (pipeline != "mcg" && pipeline != "emg" && pipeline != "sc")
+    throw Not_available("pipeline " + pipeline + " is not available yet");
+  if (fit) throw Not_available("--fit (B-spline fitting) is not available yet");
+
+  auto t0 = Clock::now();
+  Polygon_soup soup = read_polygon_soup(path);
+  auto t1 = Clock::now();
+  Quad_mesh_report input;
+  Quad_mesh m = make_quad_mesh(std::move(soup), &input);
+  std::vector<double> theta = dihedral_angles(m);
+  Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params);
+  auto t2 = Clock::now();
+
+  const Patch_layout& L = r.layout;
+  const double feature_angle = params.get_real("feature_angle", pipeline);
+  std::size_t feature_total = 0, feature_on_boundary = 0;
+  for (index_t e = 0; e < m.topology.num_edges(); ++e)
+    if (theta[e] > feature_angle) {
+      ++feature_total;
+      feature_on_boundary += L.edge_is_patch_boundary[e] ? 1 : 0;
+    }
+
+  ordered_json report;
+  report["schema_version"] = 1;
+  report["input"] = {{"vertices", input.vertices},
+                     {"faces", input.faces},
+                     {"extraordinary_vertices", input.extraordinary_vertices},
+                     {"boundary_loops", input.boundary_loops},
+                     {"genus", input.genus},
+                     {"components", input.components}};
+  report["pipeline"] = pipeline;
+  ordered_json pj = ordered_json::object();
+  for (const auto& kv : params.effective(pipeline, fit)) {
+    const Parameter_spec& spec = *kv.first;
+    if (spec.kind == Parameter_kind::real) pj[spec.key] = std::stod(kv.second);
+    else if (spec.kind == Parameter_kind::integer) pj[spec.key] = std::stoll(kv.second);
+    else pj[spec.key] = kv.second;
+  }
+  report["parameters"] = pj;
+  report["patches"] = L.num_patches();
+  report["t_junctions"] = L.t_junctions;
+  report["paths"] = r.graph.num_paths();
+  report["global_cost"] = r.global_cost;
+  report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", feature_total}, {"on_boundary", feature_on_boundary}};
+  report["valid"] = L.checks.all();
+  report["checks"] = {{"structured_disks", L.checks.structured_disks},
+                      {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
+                      {"no_dangling_track", L.checks.no_dangling_track}};
+  report["annuli_split"] = L.annuli_split;
+  report["boundary_t_junctions"] = L.boundary_t_junctions;
+  report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", 0.0}};
+  report["stages"] = r.stages;
+
+  make_directory(dir);
+  std::ostringstream ids;
+  for (index_t f = 0; f < m.topology.num_faces(); ++f) ids << L.face_patch[f] << '\n';
+  internal::write_file_atomically(dir + "/patch_id.txt", [&](std::ostream& out) { out << ids.str(); });
+  write_patches_ply(dir + "/patches.ply", m, L.face_patch);
+  write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
+  write_json(dir + "/layout.json", layout_json(L));
+  write_json(dir + "/report.json", report);
+
+  std::cout << path << ": pipeline " << pipeline << ", " << L.num_patches() << " patches, " << r.graph.num_paths()
+            << " paths, " << L.t_junctions << " T-junctions, G_W = " << r.global_cost << ", "
+            << feature_on_boundary << "/" << feature_total << " feature edges on patch boundaries, "
+            << (L.checks.all() ? "valid" : "INVALID") << "; wrote " << dir << "/\n";
+  return L.checks.all() ? 0 : 1;
+}
+
+} // namespace cli
+
+#endif

@@ -1,0 +1,55 @@
+//! \file tracing/crease_branching.h
+//! Branch policies of the motorcycle tracer: whether a particle that would go straight
+//! on stops and branches into its left and right paths instead.
+//!
+//! A policy is a copyable class with
+//! - `bool branches(const Quad_mesh& m, index_t h_in, index_t h_out) const`: the particle
+//!   arrived along `h_in` at an untraced regular vertex it won, and would continue along `h_out`.
+#ifndef QUADPART_TRACING_CREASE_BRANCHING_H
+#define QUADPART_TRACING_CREASE_BRANCHING_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/mesh/quad_topology.h>
+
+#include <cmath>
+#include <string>
+
+namespace quadpart {
+
+//! Plain motorcycle graph: particles always go straight on.
+struct No_crease_branching {
+  bool branches(const Quad_mesh&, index_t, index_t) const { return false; }
+};
+
+//! Extended motorcycle graph (EMG, thesis 3.3): a particle stops where the turning
+//! angle between two consecutive edges of its path exceeds T_ψ, and branches into the
+//! left and right paths. The turning angle is 0° for a straight continuation
+//! (reference/ERRATA.md, "3.3 EMG"); a zero-length edge never branches.
+class Crease_branching {
+public:
+  //! \param crease_angle T_ψ in degrees, in [0, 180); default 40 (DESIGN.md parameters)
+  explicit Crease_branching(double crease_angle = 40.0) : angle_deg_(crease_angle) {
+    if (!(crease_angle >= 0.0 && crease_angle < 180.0))
+      throw Invalid_parameter("crease_angle must lie in [0, 180) degrees, got " + std::to_string(crease_angle));
+    cos_limit_ = std::cos(crease_angle * M_PI / 180.0);
+  }
+  double crease_angle() const { return angle_deg_; }
+
+  bool branches(const Quad_mesh& m, index_t h_in, index_t h_out) const {
+    const Quad_topology& t = m.topology;
+    Vec3 a = m.point(t.target(h_in)) - m.point(t.origin(h_in));
+    Vec3 b = m.point(t.target(h_out)) - m.point(t.origin(h_out));
+    double la = norm(a), lb = norm(b);
+    if (la == 0.0 || lb == 0.0) return false;
+    // angle > T_psi  <=>  cos(angle) < cos(T_psi)
+    return dot(a, b) < cos_limit_ * la * lb;
+  }
+
+private:
+  double angle_deg_;
+  double cos_limit_;
+};
+
+} // namespace quadpart
+
+#endif
