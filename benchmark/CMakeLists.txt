@@ -3,3 +3,12 @@
 add_executable(bench_structure bench_structure.cpp)
 target_link_libraries(bench_structure PRIVATE quadpart::quadpart)
 target_compile_definitions(bench_structure PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")
+
+# Patch fitting (thesis 4.2.3): data points fitted per second.
+add_executable(bench_fitting bench_fitting.cpp)
+target_link_libraries(bench_fitting PRIVATE quadpart::quadpart)
+
+# Motorcycle tracing and patch layout (issue "Motorcycle graphs").
+add_executable(bench_tracing bench_tracing.cpp)
+target_link_libraries(bench_tracing PRIVATE quadpart::quadpart)
+target_compile_definitions(bench_tracing PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")

@@ -5,7 +5,11 @@
 
 #include "cli_common.h"
 
+#include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/io/write_deviation_ply.h>
+#include <quadpart/io/write_iges.h>
+#include <quadpart/io/write_step.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/layout/patch_layout.h>
@@ -96,7 +100,6 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   params.require_used_by(pipeline, fit);
   if (pipeline != "mcg" && pipeline != "emg" && pipeline != "sc")
     throw Not_available("pipeline " + pipeline + " is not available yet");
-  if (fit) throw Not_available("--fit (B-spline fitting) is not available yet");
 
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
@@ -106,6 +109,18 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   std::vector<double> theta = dihedral_angles(m);
   Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params);
   auto t2 = Clock::now();
+  Patch_surfaces fitted;
+  Deviation_report deviation;
+  std::string method;
+  if (fit && r.layout.checks.all()) {
+    method = params.get("fit", pipeline);
+    Fit_options fo;
+    fo.method = method == "approximate" ? Fit_method::approximate : Fit_method::interpolate;
+    fo.approximation.control_ratio = params.get_real("control_ratio", pipeline);
+    fitted = fit_bspline_patches(m, r.layout, fo);
+    deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
+  }
+  auto t3 = Clock::now();
 
   const Patch_layout& L = r.layout;
   const double feature_angle = params.get_real("feature_angle", pipeline);
@@ -144,7 +159,20 @@ inline int run_partition_command(const std::string& path, const std::string& pip
                       {"no_dangling_track", L.checks.no_dangling_track}};
   report["annuli_split"] = L.annuli_split;
   report["boundary_t_junctions"] = L.boundary_t_junctions;
-  report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", 0.0}};
+  report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
+  if (fit && !r.layout.checks.all()) {
+    report["fit"] = {{"method", params.get("fit", pipeline)}, {"error", "the layout is not valid: no surface fitted"}};
+  } else if (fit) {
+    // fit.rms / fit.max: the union of both directions (DESIGN.md).
+    report["fit"] = {{"method", method},
+                     {"surfaces", fitted.surfaces.size()},
+                     {"rms", deviation.both.rms},
+                     {"max", deviation.both.max},
+                     {"bbox_diagonal", deviation.bbox_diagonal},
+                     {"relative", {{"rms", deviation.relative(deviation.both.rms)}, {"max", deviation.relative(deviation.both.max)}}},
+                     {"surface_to_mesh", {{"rms", deviation.surface_to_mesh.rms}, {"max", deviation.surface_to_mesh.max}}},
+                     {"mesh_to_surface", {{"rms", deviation.mesh_to_surface.rms}, {"max", deviation.mesh_to_surface.max}}}};
+  }
   report["stages"] = r.stages;
 
   make_directory(dir);
@@ -154,12 +182,22 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   write_patches_ply(dir + "/patches.ply", m, L.face_patch);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
   write_json(dir + "/layout.json", layout_json(L));
+  if (fit && !fitted.surfaces.empty()) {
+    write_iges(dir + "/surfaces.igs", fitted.surfaces);
+    write_step(dir + "/surfaces.step", fitted.surfaces);
+    write_deviation_ply(dir + "/deviation.ply", m, deviation);
+  }
   write_json(dir + "/report.json", report);
 
   std::cout << path << ": pipeline " << pipeline << ", " << L.num_patches() << " patches, " << r.graph.num_paths()
             << " paths, " << L.t_junctions << " T-junctions, G_W = " << r.global_cost << ", "
             << feature_on_boundary << "/" << feature_total << " feature edges on patch boundaries, "
-            << (L.checks.all() ? "valid" : "INVALID") << "; wrote " << dir << "/\n";
+            << (L.checks.all() ? "valid" : "INVALID");
+  if (fit && !fitted.surfaces.empty())
+    std::cout << "; " << fitted.surfaces.size() << " B-spline surfaces (" << method << "), deviation rms "
+              << deviation.both.rms << " max " << deviation.both.max << " (" << 100 * deviation.relative(deviation.both.max)
+              << "% of the bounding-box diagonal)";
+  std::cout << "; wrote " << dir << "/\n";
   return L.checks.all() ? 0 : 1;
 }
 

@@ -185,8 +185,9 @@ int run_demo(const std::string& dir) {
   if (rc != 0) return rc;
   rc = run_base_complex(mesh, dir);
   if (rc != 0) return rc;
-  // The most complete pipeline built so far: speed-controlled motorcycle graph.
-  return cli::run_partition_command(mesh, "sc", {}, false, dir);
+  // The most complete pipeline built so far: speed-controlled motorcycle graph, then
+  // one interpolating bicubic B-spline per patch and the deviation report.
+  return cli::run_partition_command(mesh, "sc", {}, true, dir);
 }
 
 } // namespace

@@ -28,9 +28,13 @@ foreach(pipeline mcg emg sc)
 endforeach()
 add_test(NAME cli_partition_torus COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DSHAPE=torus -DOUT=${OUT}/torus
   -P ${CMAKE_CURRENT_SOURCE_DIR}/torus.cmake)
-add_test(NAME cli_partition_fit_not_yet COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
-  -DARGS=partition\;--pipeline\;mcg\;--fit\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=not\ available
+add_test(NAME cli_partition_pf_not_yet COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;pf\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=not\ available
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+foreach(method interpolate approximate)
+  add_test(NAME cli_partition_fit_${method} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMETHOD=${method}
+    -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -DOUT=${OUT}/fit_${method} -P ${CMAKE_CURRENT_SOURCE_DIR}/fit.cmake)
+endforeach()
 add_test(NAME cli_partition_key_of_other_pipeline COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;mcg\;--set\;gamma=0.1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=no\ effect
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

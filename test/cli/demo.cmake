@@ -4,7 +4,7 @@ execute_process(COMMAND ${QP} demo --out ${OUT} RESULT_VARIABLE rc OUTPUT_VARIAB
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "exit ${rc}\n${out}\n${err}")
 endif()
-foreach(f sample.off base_complex.ply separatrices.obj base_complex.json report.json patch_id.txt patches.ply layout.obj layout.json)
+foreach(f sample.off base_complex.ply separatrices.obj base_complex.json report.json patch_id.txt patches.ply layout.obj layout.json surfaces.igs surfaces.step deviation.ply)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "demo did not write ${f}\n${out}")
   endif()

@@ -1,0 +1,203 @@
+//! \file fitting/approximate_patch.h
+//! `approximate_patch`: least-squares bicubic B-spline with fewer control points than
+//! data points (data reduction; `control_ratio` of DESIGN.md), an optional smoothing
+//! term, and optional fixed boundary curves so that patches sharing a whole side can
+//! share its control points (G0). Complements the interpolation of thesis 4.2.3; the
+//! least-squares step of 3.7 ("Fitting of B-splines") works the same way.
+//!
+//! Data point P_{i,j} gets the uniform parameters (u_i, v_j) = (i (nu − 3) / m,
+//! j (nv − 3) / n) (quad meshes are regularly sampled, thesis 4.2.3). With the basis
+//! matrices A ((m+1) × nu, A_{ik} = N_k(u_i)) and B ((n+1) × nv) the control grid D
+//! minimises
+//!   ‖A D Bᵀ − P‖² + λ_u ‖L_u D Bᵀ‖² + λ_v ‖A D L_vᵀ‖² + λ_u λ_v ‖L_u D L_vᵀ‖²,
+//! L the second-difference matrices of the control rows (a thin-plate-like bending
+//! penalty). This is the tensor-product form of smoothing: its normal equations
+//! (AᵀA + λ_u L_uᵀL_u) D (BᵀB + λ_v L_vᵀL_v) = Aᵀ P B split into banded solves along
+//! u and along v (half-bandwidth 3), O(data + control points) in all.
+//! λ_u = smoothing · (m + 1) / nu makes `smoothing` independent of the data density.
+#ifndef QUADPART_FITTING_APPROXIMATE_PATCH_H
+#define QUADPART_FITTING_APPROXIMATE_PATCH_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_surface.h>
+#include <quadpart/fitting/internal/banded_solve.h>
+#include <quadpart/fitting/point_grid.h>
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quadpart {
+
+struct Approximation_options {
+  //! Control points per data point along each side (DESIGN.md `control_ratio`).
+  double control_ratio = 0.25;
+  //! Never fewer control points per side than this (a cubic needs 4).
+  int min_control_points = 4;
+  //! Explicit control grid size; 0 takes the size from `control_ratio`.
+  int control_points_u = 0, control_points_v = 0;
+  //! Weight of the second-difference smoothing term (0: plain least squares). A side
+  //! with fewer data points than control points always gets at least 1e-8, which
+  //! picks the smoothest of the exact fits.
+  double smoothing = 0;
+  Knot_form knot_form = Knot_form::clamped;
+  //! Optional fixed boundary curves, indexed by `Side`: the control points of the
+  //! boundary curve in increasing parameter (nv of them on u sides, nu on v sides),
+  //! i.e. the boundary row of the clamped control grid. Requires `Knot_form::clamped`;
+  //! where two fixed sides meet their corner control points must agree.
+  std::array<std::optional<std::vector<Vec3>>, 4> fixed_boundary;
+};
+
+//! Control points along a side with `data_points` data points: max(minimum, round(ratio · data_points)).
+//! \throws Invalid_parameter when ratio is not a positive finite number
+inline int control_points_for(int data_points, double ratio, int minimum = 4) {
+  if (!(ratio > 0) || !std::isfinite(ratio))
+    throw Invalid_parameter("control_ratio must be a positive number, got " + std::to_string(ratio));
+  return std::max(std::max(minimum, 4), static_cast<int>(std::lround(ratio * data_points)));
+}
+
+namespace internal {
+
+//! Basis functions of a cubic with c control points at the data parameters
+//! u_i = i (c − 3) / m, i = 0 … m.
+inline std::vector<Cubic_basis> data_basis(int m, int c, Knot_form form) {
+  std::vector<double> knots(c + 4);
+  for (int k = 0; k < c + 4; ++k) knots[k] = cubic_knot(form, c, k);
+  std::vector<Cubic_basis> out(m + 1);
+  const double L = c - 3.0;
+  for (int i = 0; i <= m; ++i) {
+    double u = i == m ? L : i * L / m;
+    out[i] = form == Knot_form::uniform ? uniform_cubic_basis(u, c - 3) : general_cubic_basis(knots.data(), u, c - 3);
+  }
+  return out;
+}
+
+//! AᵀA + λ LᵀL (half-bandwidth 3).
+inline Band_matrix normal_matrix(const std::vector<Cubic_basis>& basis, int c, double lambda) {
+  Band_matrix g(c, 3);
+  for (const Cubic_basis& b : basis)
+    for (int r = 0; r < 4; ++r)
+      for (int s = r; s < 4; ++s) g.at(b.first + r, b.first + s) += b.N[0][r] * b.N[0][s];
+  if (lambda > 0) {
+    const double d[3] = {1, -2, 1};
+    for (int r0 = 0; r0 + 2 < c; ++r0)
+      for (int r = 0; r < 3; ++r)
+        for (int s = r; s < 3; ++s) g.at(r0 + r, r0 + s) += lambda * d[r] * d[s];
+  }
+  return g;
+}
+
+} // namespace internal
+
+//! Least-squares bicubic B-spline of the (m+1) × (n+1) data points, domain
+//! [0, nu − 3] × [0, nv − 3], data point (i, j) at (i (nu − 3)/m, j (nv − 3)/n).
+//! With as many data points as control points per side and no smoothing it is the
+//! interpolant at those parameters; given samples of a B-spline with this control grid
+//! it returns that B-spline.
+//! \throws Invalid_parameter on a malformed grid, bad options, fixed boundaries with
+//!         the uniform form, wrong fixed-boundary sizes or disagreeing corners
+inline Bspline_surface approximate_patch(const Point_grid& data, const Approximation_options& options = {}) {
+  internal::require_grid(data.m, data.n, data.points.size(), "approximate_patch");
+  const int m = data.m, n = data.n;
+  const int cu = options.control_points_u > 0 ? options.control_points_u
+                                              : control_points_for(m + 1, options.control_ratio, options.min_control_points);
+  const int cv = options.control_points_v > 0 ? options.control_points_v
+                                              : control_points_for(n + 1, options.control_ratio, options.min_control_points);
+  if (cu < 4 || cv < 4) throw Invalid_parameter("approximate_patch: needs at least 4 control points per side");
+  if (!(options.smoothing >= 0) || !std::isfinite(options.smoothing))
+    throw Invalid_parameter("approximate_patch: smoothing must be >= 0");
+  const auto& fixed = options.fixed_boundary;
+  const bool any_fixed = fixed[0] || fixed[1] || fixed[2] || fixed[3];
+  if (any_fixed && options.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("approximate_patch: fixed boundary curves need Knot_form::clamped");
+  for (int s = 0; s < 4; ++s) {
+    const std::size_t want = s < 2 ? cv : cu;
+    if (fixed[s] && fixed[s]->size() != want)
+      throw Invalid_parameter("approximate_patch: fixed boundary " + std::to_string(s) + " has " +
+                              std::to_string(fixed[s]->size()) + " control points, the grid needs " + std::to_string(want));
+  }
+
+  const std::vector<internal::Cubic_basis> bu = internal::data_basis(m, cu, options.knot_form);
+  const std::vector<internal::Cubic_basis> bv = internal::data_basis(n, cv, options.knot_form);
+  auto lambda = [&](int data_points, int c) {
+    double w = std::max(options.smoothing, data_points < c ? 1e-8 : 0.0);
+    return w * data_points / c;
+  };
+  const internal::Band_matrix gu = internal::normal_matrix(bu, cu, lambda(m + 1, cu));
+  const internal::Band_matrix gv = internal::normal_matrix(bv, cv, lambda(n + 1, cv));
+
+  // R = Aᵀ P B, through T = P B ((m+1) × cv).
+  std::vector<Vec3> T(static_cast<std::size_t>(m + 1) * cv), R(static_cast<std::size_t>(cu) * cv);
+  for (int j = 0; j <= n; ++j)
+    for (int b = 0; b < 4; ++b) {
+      const double w = bv[j].N[0][b];
+      Vec3* t = &T[static_cast<std::size_t>(bv[j].first + b) * (m + 1)];
+      const Vec3* p = &data.points[static_cast<std::size_t>(j) * (m + 1)];
+      for (int i = 0; i <= m; ++i) t[i] += w * p[i];
+    }
+  for (int l = 0; l < cv; ++l) {
+    const Vec3* t = &T[static_cast<std::size_t>(l) * (m + 1)];
+    Vec3* r = &R[static_cast<std::size_t>(l) * cu];
+    for (int i = 0; i <= m; ++i)
+      for (int a = 0; a < 4; ++a) r[bu[i].first + a] += bu[i].N[0][a] * t[i];
+  }
+
+  // Fixed boundary rows: D0 holds them, the free block is [u0, u1) × [v0, v1).
+  std::vector<Vec3> D(static_cast<std::size_t>(cu) * cv);
+  auto at = [&](std::vector<Vec3>& g, int k, int l) -> Vec3& { return g[static_cast<std::size_t>(l) * cu + k]; };
+  const int u0 = fixed[0] ? 1 : 0, u1 = cu - (fixed[1] ? 1 : 0), v0 = fixed[2] ? 1 : 0, v1 = cv - (fixed[3] ? 1 : 0);
+  if (any_fixed) {
+    std::vector<char> is_set(D.size(), 0);
+    auto put = [&](int k, int l, const Vec3& p) {
+      Vec3& d = at(D, k, l);
+      char& was_set = is_set[static_cast<std::size_t>(l) * cu + k];
+      if (was_set) {  // a corner of two fixed sides
+        if (norm(d - p) > 1e-9 * (1 + norm(p)))
+          throw Invalid_parameter("approximate_patch: fixed boundaries disagree at the corner control point (" +
+                                  std::to_string(k) + ", " + std::to_string(l) + ")");
+      }
+      d = p;
+      was_set = 1;
+    };
+    for (int l = 0; l < cv; ++l) {
+      if (fixed[0]) put(0, l, (*fixed[0])[l]);
+      if (fixed[1]) put(cu - 1, l, (*fixed[1])[l]);
+    }
+    for (int k = 0; k < cu; ++k) {
+      if (fixed[2]) put(k, 0, (*fixed[2])[k]);
+      if (fixed[3]) put(k, cv - 1, (*fixed[3])[k]);
+    }
+    // R -= Gu D0 Gv on the free block.
+    std::vector<Vec3> W(D.size());
+    for (int k = 0; k < cu; ++k)
+      for (int l = 0; l < cv; ++l) {
+        Vec3 s;
+        for (int q = std::max(0, l - 3); q <= std::min(cv - 1, l + 3); ++q) s += gv.full(q, l) * at(D, k, q);
+        at(W, k, l) = s;
+      }
+    for (int l = v0; l < v1; ++l)
+      for (int k = u0; k < u1; ++k) {
+        Vec3 s;
+        for (int q = std::max(0, k - 3); q <= std::min(cu - 1, k + 3); ++q) s += gu.full(k, q) * at(W, q, l);
+        at(R, k, l) -= s;
+      }
+  }
+  if (u1 <= u0 || v1 <= v0) return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+
+  // Solve Gu_ff X Gv_ff = R_ff: along u for every column, then along v for every row.
+  const std::size_t fu = u1 - u0, fv = v1 - v0;
+  std::vector<Vec3> X(fu * fv);
+  for (std::size_t l = 0; l < fv; ++l)
+    for (std::size_t k = 0; k < fu; ++k) X[l * fu + k] = at(R, static_cast<int>(k) + u0, static_cast<int>(l) + v0);
+  internal::Band_cholesky(gu.block(u0, fu)).solve(X.data(), fv, 1, fu);
+  internal::Band_cholesky(gv.block(v0, fv)).solve(X.data(), fu, fu, 1);
+  for (std::size_t l = 0; l < fv; ++l)
+    for (std::size_t k = 0; k < fu; ++k) at(D, static_cast<int>(k) + u0, static_cast<int>(l) + v0) = X[l * fu + k];
+  return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+}
+
+} // namespace quadpart
+
+#endif

@@ -1,0 +1,202 @@
+//! \file fitting/deviation.h
+//! `compute_deviation`: how far fitted patch surfaces are from the input mesh, both
+//! ways (thesis 4.2.3, Figs. 4.13 and 4.14 show the same measure as colour maps):
+//! (a) surface → mesh: every surface is sampled at its grid's data points, edge
+//!     midpoints and face centres (finer with `Deviation_options::subdivision`), and
+//!     each sample's distance to the input mesh is taken with CGAL's AABB tree on a
+//!     triangulated copy (an interpolating surface passes through the vertices, so
+//!     only samples between them say anything about it);
+//! (b) mesh → surface: every vertex of a patch grid to that patch's surface, closest
+//!     point by Newton iteration from its grid parameters (`closest_point`).
+//! Statistics per patch and overall, max and RMS of (a), (b) and their union.
+#ifndef QUADPART_FITTING_DEVIATION_H
+#define QUADPART_FITTING_DEVIATION_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_surface.h>
+#include <quadpart/fitting/closest_point.h>
+#include <quadpart/fitting/point_grid.h>
+#include <quadpart/mesh/quad_topology.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace quadpart {
+
+//! How each quad of the input becomes triangles for the surface → mesh distance.
+enum class Quad_split {
+  //! All four triangles of both diagonals (default): a non-planar quad is taken as the
+  //! union of its two triangulations, so the distance does not depend on an arbitrary
+  //! choice of diagonal (it is the smaller of the two distances).
+  both_diagonals,
+  diagonal_02,  //!< triangles (0, 1, 2) and (0, 2, 3)
+  diagonal_13   //!< triangles (1, 2, 3) and (1, 3, 0)
+};
+
+struct Deviation_options {
+  //! Surface samples per grid edge: samples at (s / k, t / k) in grid units. 2 (the
+  //! default and the minimum) gives data points, edge midpoints and face centres.
+  int subdivision = 2;
+  Quad_split split = Quad_split::both_diagonals;
+  Closest_point_options newton;
+};
+
+//! Max and RMS of a set of distances.
+struct Deviation_statistics {
+  double max = 0, rms = 0, sum_of_squares = 0;
+  std::size_t count = 0;
+  void add(double d) {
+    max = std::max(max, d);
+    sum_of_squares += d * d;
+    ++count;
+    rms = std::sqrt(sum_of_squares / static_cast<double>(count));
+  }
+  void add(const Deviation_statistics& o) {
+    max = std::max(max, o.max);
+    sum_of_squares += o.sum_of_squares;
+    count += o.count;
+    rms = count ? std::sqrt(sum_of_squares / static_cast<double>(count)) : 0.0;
+  }
+};
+
+struct Patch_deviation {
+  Deviation_statistics surface_to_mesh, mesh_to_surface, both;
+  int newton_not_converged = 0;  //!< grid vertices whose Newton iteration hit max_iterations
+};
+
+struct Deviation_report {
+  double bbox_diagonal = 0;  //!< of the input mesh's points
+  //! Overall: (a) over all samples of all patches; (b) over mesh vertices, each once,
+  //! with the largest distance to the surfaces of the patches whose grids hold it
+  //! (a vertex on a shared side must be near every surface that meets there);
+  //! `both` over the union of the two sets.
+  Deviation_statistics surface_to_mesh, mesh_to_surface, both;
+  std::vector<Patch_deviation> patches;
+  //! Per mesh vertex: (b), and the largest (a) of the samples nearest to its grid
+  //! points; −1 for a vertex in no patch grid.
+  std::vector<double> vertex_mesh_to_surface, vertex_surface_to_mesh;
+  //! `d` relative to the bounding-box diagonal.
+  double relative(double d) const { return bbox_diagonal > 0 ? d / bbox_diagonal : 0.0; }
+  //! The larger of the two per-vertex distances (−1 outside every patch).
+  double vertex_distance(index_t v) const { return std::max(vertex_mesh_to_surface[v], vertex_surface_to_mesh[v]); }
+};
+
+namespace internal {
+
+//! Distance queries to a quad mesh through a CGAL AABB tree of its triangles.
+class Mesh_distance {
+public:
+  Mesh_distance(const Quad_mesh& mesh, Quad_split split) : points_(mesh.points) {
+    const Quad_topology& t = mesh.topology;
+    auto P = [&](index_t v) { const Vec3& p = mesh.points[v]; return K::Point_3(p.x, p.y, p.z); };
+    auto add = [&](index_t a, index_t b, index_t c) {
+      K::Triangle_3 tri(P(a), P(b), P(c));
+      if (!tri.is_degenerate()) triangles_.push_back(tri);
+    };
+    triangles_.reserve(static_cast<std::size_t>(t.num_faces()) * (split == Quad_split::both_diagonals ? 4 : 2));
+    for (index_t f = 0; f < t.num_faces(); ++f) {
+      index_t v[4] = {t.face_vertex(f, 0), t.face_vertex(f, 1), t.face_vertex(f, 2), t.face_vertex(f, 3)};
+      if (split != Quad_split::diagonal_13) { add(v[0], v[1], v[2]); add(v[0], v[2], v[3]); }
+      if (split != Quad_split::diagonal_02) { add(v[1], v[2], v[3]); add(v[1], v[3], v[0]); }
+    }
+    if (!triangles_.empty()) {
+      tree_.insert(triangles_.begin(), triangles_.end());
+      tree_.build();
+      tree_.accelerate_distance_queries();
+    }
+  }
+  double operator()(const Vec3& q) const {
+    if (!triangles_.empty()) return std::sqrt(tree_.squared_distance(K::Point_3(q.x, q.y, q.z)));
+    double best = std::numeric_limits<double>::infinity();  // only zero-area faces: nearest vertex
+    for (const Vec3& p : points_) best = std::min(best, norm(p - q));
+    return best;
+  }
+
+private:
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Iterator = std::vector<K::Triangle_3>::const_iterator;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator>>>;
+  const std::vector<Vec3>& points_;
+  std::vector<K::Triangle_3> triangles_;
+  Tree tree_;
+};
+
+inline double bbox_diagonal(const std::vector<Vec3>& points) {
+  if (points.empty()) return 0;
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  return norm(hi - lo);
+}
+
+} // namespace internal
+
+//! Deviation of `surfaces[p]` (fitted to `grids[p]`) from `mesh`, both ways. Grid point
+//! (i, j) of an a × b patch has the surface parameters (i u_max / a, j v_max / b), as
+//! `interpolate_patch` and `approximate_patch` place the data points.
+//! \throws Invalid_parameter when the sizes disagree or subdivision < 2
+inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vector<Patch_grid>& grids,
+                                          const std::vector<Bspline_surface>& surfaces,
+                                          const Deviation_options& options = {}) {
+  if (grids.size() != surfaces.size())
+    throw Invalid_parameter("compute_deviation: " + std::to_string(grids.size()) + " grids but " +
+                            std::to_string(surfaces.size()) + " surfaces");
+  if (options.subdivision < 2) throw Invalid_parameter("compute_deviation: subdivision must be >= 2");
+  Deviation_report rep;
+  rep.bbox_diagonal = internal::bbox_diagonal(mesh.points);
+  rep.patches.resize(grids.size());
+  rep.vertex_mesh_to_surface.assign(mesh.points.size(), -1.0);
+  rep.vertex_surface_to_mesh.assign(mesh.points.size(), -1.0);
+  const internal::Mesh_distance to_mesh(mesh, options.split);
+  const int k = options.subdivision;
+  for (std::size_t p = 0; p < grids.size(); ++p) {
+    const Patch_grid& g = grids[p];
+    internal::require_grid(g.a, g.b, g.vertices.size(), "compute_deviation");
+    for (index_t v : g.vertices)
+      if (v < 0 || static_cast<std::size_t>(v) >= mesh.points.size())
+        throw Invalid_parameter("compute_deviation: vertex " + std::to_string(v) + " is not a mesh vertex");
+    const Bspline_surface& s = surfaces[p];
+    const double su = s.u_max() / g.a, sv = s.v_max() / g.b;
+    Patch_deviation& pd = rep.patches[p];
+    // (a) surface → mesh
+    for (int t = 0; t <= k * g.b; ++t)
+      for (int r = 0; r <= k * g.a; ++r) {
+        const double i = static_cast<double>(r) / k, j = static_cast<double>(t) / k;
+        const double d = to_mesh(s.evaluate(std::min(i * su, s.u_max()), std::min(j * sv, s.v_max())));
+        pd.surface_to_mesh.add(d);
+        double& near = rep.vertex_surface_to_mesh[g.vertex((r + k / 2) / k, (t + k / 2) / k)];
+        near = std::max(near, d);
+      }
+    // (b) mesh → surface
+    for (int j = 0; j <= g.b; ++j)
+      for (int i = 0; i <= g.a; ++i) {
+        const index_t v = g.vertex(i, j);
+        Closest_point c = closest_point(s, mesh.points[v], i * su, j * sv, options.newton);
+        pd.mesh_to_surface.add(c.distance);
+        pd.newton_not_converged += !c.converged;
+        rep.vertex_mesh_to_surface[v] = std::max(rep.vertex_mesh_to_surface[v], c.distance);
+      }
+    pd.both.add(pd.surface_to_mesh);
+    pd.both.add(pd.mesh_to_surface);
+    rep.surface_to_mesh.add(pd.surface_to_mesh);
+  }
+  for (double d : rep.vertex_mesh_to_surface)
+    if (d >= 0) rep.mesh_to_surface.add(d);
+  rep.both.add(rep.surface_to_mesh);
+  rep.both.add(rep.mesh_to_surface);
+  return rep;
+}
+
+} // namespace quadpart
+
+#endif

@@ -1,0 +1,179 @@
+//! \file io/write_step.h
+//! `write_step`: `Bspline_surface`s as a STEP AP214 (ISO 10303-21, AUTOMOTIVE_DESIGN)
+//! file: every surface a B_SPLINE_SURFACE_WITH_KNOTS carried by an ADVANCED_FACE whose
+//! outer bound is its four boundary curves (B_SPLINE_CURVE_WITH_KNOTS, exact: the
+//! boundary curves of the surface), one OPEN_SHELL per patch (patches are not sewn),
+//! all in one SHELL_BASED_SURFACE_MODEL of a MANIFOLD_SURFACE_SHAPE_REPRESENTATION
+//! attached to a product. Units: mm. Written atomically.
+#ifndef QUADPART_IO_WRITE_STEP_H
+#define QUADPART_IO_WRITE_STEP_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_surface.h>
+#include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/write_iges.h>  // internal::cad_real
+
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace quadpart {
+
+struct Step_options {
+  //! Knots written: `clamped` (default, converted exactly) or `uniform` (t_k = k − 3).
+  Knot_form knot_form = Knot_form::clamped;
+  //! FILE_NAME time stamp (ISO 8601); fixed by default so that output is reproducible.
+  std::string timestamp = "1970-01-01T00:00:00";
+  std::string file_name = "surfaces.step";  //!< the path's file name when written to a path
+  std::string product_name = "quadpart_surfaces";
+};
+
+namespace internal {
+
+//! Distinct knots and their multiplicities of a flat knot vector.
+inline std::pair<std::string, std::string> step_knots(const std::vector<double>& flat) {
+  std::string mult = "(", knots = "(";
+  for (std::size_t i = 0; i < flat.size();) {
+    std::size_t j = i;
+    while (j < flat.size() && flat[j] == flat[i]) ++j;
+    if (i) {
+      mult += ',';
+      knots += ',';
+    }
+    mult += std::to_string(j - i);
+    knots += cad_real(flat[i]);
+    i = j;
+  }
+  return {mult + ")", knots + ")"};
+}
+
+//! Numbers and writes DATA-section instances.
+class Step_data {
+public:
+  explicit Step_data(std::ostream& out) : out_(out) {}
+  int add(const std::string& entity) {
+    out_ << '#' << ++id_ << '=' << entity << ";\n";
+    return id_;
+  }
+  int point(const Vec3& p) {
+    return add("CARTESIAN_POINT('',(" + cad_real(p.x) + ',' + cad_real(p.y) + ',' + cad_real(p.z) + "))");
+  }
+  static std::string ref(int id) { return '#' + std::to_string(id); }
+
+private:
+  std::ostream& out_;
+  int id_ = 0;
+};
+
+//! Boundary curve of `s` on `side` as a B_SPLINE_CURVE_WITH_KNOTS.
+inline int step_boundary_curve(Step_data& d, const Bspline_surface& s, Side side) {
+  const bool along_v = side == Side::u_min || side == Side::u_max;
+  std::string pts = "(";
+  for (const Vec3& p : s.boundary_control_points(side)) pts += (pts.size() > 1 ? "," : "") + Step_data::ref(d.point(p));
+  auto k = step_knots(along_v ? s.knots_v() : s.knots_u());
+  return d.add("B_SPLINE_CURVE_WITH_KNOTS('',3," + pts + "),.UNSPECIFIED.,.F.,.F.," + k.first + ',' + k.second +
+               ",.UNSPECIFIED.)");
+}
+
+//! One ADVANCED_FACE (surface, four vertices, four edges, loop) in its OPEN_SHELL.
+inline int step_patch(Step_data& d, const Bspline_surface& s, int index) {
+  const int nu = s.num_control_points_u(), nv = s.num_control_points_v();
+  std::vector<int> ids(s.control_points().size());
+  for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = d.point(s.control_points()[i]);
+  std::string rows = "(";
+  for (int k = 0; k < nu; ++k) {  // control_points_list[u][v]
+    rows += k ? ",\n(" : "(";
+    for (int l = 0; l < nv; ++l) rows += (l ? "," : "") + Step_data::ref(ids[static_cast<std::size_t>(l) * nu + k]);
+    rows += ')';
+  }
+  rows += ')';
+  auto ku = step_knots(s.knots_u()), kv = step_knots(s.knots_v());
+  const std::string name = "'patch " + std::to_string(index) + "'";
+  const int surface = d.add("B_SPLINE_SURFACE_WITH_KNOTS(" + name + ",3,3," + rows + ",.UNSPECIFIED.,.F.,.F.,.F.," +
+                            ku.first + ',' + kv.first + ',' + ku.second + ',' + kv.second + ",.UNSPECIFIED.)");
+  const double U = s.u_max(), V = s.v_max();
+  auto vertex = [&](double u, double v) { return d.add("VERTEX_POINT(''," + Step_data::ref(d.point(s.evaluate(u, v))) + ")"); };
+  const int v00 = vertex(0, 0), v10 = vertex(U, 0), v11 = vertex(U, V), v01 = vertex(0, V);
+  auto edge = [&](int from, int to, Side side) {
+    const int c = step_boundary_curve(d, s, side);
+    return d.add("EDGE_CURVE(''," + Step_data::ref(from) + ',' + Step_data::ref(to) + ',' + Step_data::ref(c) + ",.T.)");
+  };
+  const int e0 = edge(v00, v10, Side::v_min), e1 = edge(v10, v11, Side::u_max), e2 = edge(v01, v11, Side::v_max),
+            e3 = edge(v00, v01, Side::u_min);
+  auto oriented = [&](int e, bool same) { return d.add("ORIENTED_EDGE('',*,*," + Step_data::ref(e) + (same ? ",.T.)" : ",.F.)")); };
+  // Counter-clockwise in (u, v): (0,0) → (U,0) → (U,V) → (0,V), so the face normal is S_u × S_v.
+  const int o0 = oriented(e0, true), o1 = oriented(e1, true), o2 = oriented(e2, false), o3 = oriented(e3, false);
+  const int loop = d.add("EDGE_LOOP('',(" + Step_data::ref(o0) + ',' + Step_data::ref(o1) + ',' + Step_data::ref(o2) + ',' +
+                         Step_data::ref(o3) + "))");
+  const int bound = d.add("FACE_OUTER_BOUND(''," + Step_data::ref(loop) + ",.T.)");
+  const int face = d.add("ADVANCED_FACE(" + name + ",(" + Step_data::ref(bound) + ")," + Step_data::ref(surface) + ",.T.)");
+  return d.add("OPEN_SHELL(" + name + ",(" + Step_data::ref(face) + "))");
+}
+
+inline std::string step_string(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+} // namespace internal
+
+//! Writes the STEP file to `out`: patch k is the face named 'patch k'.
+inline void write_step(std::ostream& out, const std::vector<Bspline_surface>& surfaces, const Step_options& options = {}) {
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
+    if (options.knot_form == Knot_form::uniform && surfaces[k].knot_form() != Knot_form::uniform)
+      throw Invalid_parameter("write_step: surface " + std::to_string(k) + " is clamped and cannot be written with uniform knots");
+  using internal::Step_data;
+  using internal::step_string;
+  out << "ISO-10303-21;\nHEADER;\n"
+      << "FILE_DESCRIPTION(('quadpart: uniform bicubic B-spline surfaces, one face per patch'),'2;1');\n"
+      << "FILE_NAME(" << step_string(options.file_name) << ',' << step_string(options.timestamp)
+      << ",(''),(''),'quadpart 0.1.0','quadpart','');\n"
+      << "FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n";
+  Step_data d(out);
+  const int app = d.add("APPLICATION_CONTEXT('automotive design')");
+  d.add("APPLICATION_PROTOCOL_DEFINITION('international standard','automotive_design',2000," + Step_data::ref(app) + ")");
+  const int pctx = d.add("PRODUCT_CONTEXT(''," + Step_data::ref(app) + ",'mechanical')");
+  const std::string pname = step_string(options.product_name);
+  const int product = d.add("PRODUCT(" + pname + ',' + pname + ",'',(" + Step_data::ref(pctx) + "))");
+  d.add("PRODUCT_RELATED_PRODUCT_CATEGORY('part',$,(" + Step_data::ref(product) + "))");
+  const int formation = d.add("PRODUCT_DEFINITION_FORMATION('',''," + Step_data::ref(product) + ")");
+  const int pdctx = d.add("PRODUCT_DEFINITION_CONTEXT('part definition'," + Step_data::ref(app) + ",'design')");
+  const int pdef = d.add("PRODUCT_DEFINITION('design',''," + Step_data::ref(formation) + ',' + Step_data::ref(pdctx) + ")");
+  const int pds = d.add("PRODUCT_DEFINITION_SHAPE(''," + std::string("''") + ',' + Step_data::ref(pdef) + ")");
+  const int length = d.add("(LENGTH_UNIT()NAMED_UNIT(*)SI_UNIT(.MILLI.,.METRE.))");
+  const int angle = d.add("(NAMED_UNIT(*)PLANE_ANGLE_UNIT()SI_UNIT($,.RADIAN.))");
+  const int solid = d.add("(NAMED_UNIT(*)SI_UNIT($,.STERADIAN.)SOLID_ANGLE_UNIT())");
+  const int unc = d.add("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-07)," + Step_data::ref(length) +
+                        ",'distance_accuracy_value','confusion accuracy')");
+  const int ctx = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(3)GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((" + Step_data::ref(unc) +
+                        "))GLOBAL_UNIT_ASSIGNED_CONTEXT((" + Step_data::ref(length) + ',' + Step_data::ref(angle) + ',' +
+                        Step_data::ref(solid) + "))REPRESENTATION_CONTEXT('3D','quadpart surfaces'))");
+  const int origin = d.point({0, 0, 0});
+  const int z = d.add("DIRECTION('',(0.,0.,1.))"), x = d.add("DIRECTION('',(1.,0.,0.))");
+  const int axis = d.add("AXIS2_PLACEMENT_3D(''," + Step_data::ref(origin) + ',' + Step_data::ref(z) + ',' + Step_data::ref(x) + ")");
+  std::string shells = "(";
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const Bspline_surface s = options.knot_form == Knot_form::clamped ? surfaces[k].to_clamped() : surfaces[k];
+    shells += (k ? "," : "") + Step_data::ref(internal::step_patch(d, s, static_cast<int>(k)));
+  }
+  shells += ')';
+  const int model = d.add("SHELL_BASED_SURFACE_MODEL(''," + shells + ")");
+  const int rep = d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + pname + ",(" + Step_data::ref(axis) + ',' +
+                        Step_data::ref(model) + ")," + Step_data::ref(ctx) + ")");
+  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(pds) + ',' + Step_data::ref(rep) + ")");
+  out << "ENDSEC;\nEND-ISO-10303-21;\n";
+}
+
+//! Writes `path` atomically; see the stream overload.
+inline void write_step(const std::string& path, const std::vector<Bspline_surface>& surfaces, Step_options options = {}) {
+  const std::size_t slash = path.find_last_of('/');
+  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
+  internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, surfaces, options); });
+}
+
+} // namespace quadpart
+
+#endif

@@ -1,0 +1,222 @@
+// IGES (entity 128) and STEP AP214 export. The files are checked for their format here
+// and, when the build found OpenCASCADE (QUADPART_HAVE_OCCT), read back with its
+// IGESControl_Reader / STEPControl_Reader: one B-spline face per patch, evaluating like
+// ours within 1e-9 of the bounding-box diagonal. OCCT headers appear in this file only.
+#include "fitting/fitting_fixtures.h"
+
+#include <quadpart/fitting/approximate_patch.h>
+#include <quadpart/fitting/interpolate_patch.h>
+#include <quadpart/io/write_iges.h>
+#include <quadpart/io/write_step.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#ifdef QUADPART_HAVE_OCCT
+#include <BRep_Tool.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <STEPControl_Reader.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <gp_Pnt.hxx>
+#endif
+
+using namespace quadpart;
+using namespace quadpart_test;
+
+namespace {
+
+// Interpolated (uniform form) and approximated (clamped form) patches of a wavy sheet.
+std::vector<Bspline_surface> test_surfaces(bool include_clamped) {
+  std::vector<Bspline_surface> out;
+  for (int p = 0; p < 3; ++p) {
+    Point_grid g;
+    g.m = 5 + 3 * p;
+    g.n = 4 + p;
+    for (int j = 0; j <= g.n; ++j)
+      for (int i = 0; i <= g.m; ++i)
+        g.points.push_back({10.0 * p + i, 1.5 * j, std::sin(0.5 * i + p) * std::cos(0.4 * j) * 2 + 0.1 * i * j});
+    out.push_back(interpolate_patch(g));
+    if (include_clamped) {
+      Approximation_options o;
+      o.control_points_u = 4 + p;
+      o.control_points_v = 5;
+      out.push_back(approximate_patch(g, o));
+    }
+  }
+  return out;
+}
+
+double control_diagonal(const std::vector<Bspline_surface>& s) {
+  std::vector<Vec3> all;
+  for (const Bspline_surface& x : s) all.insert(all.end(), x.control_points().begin(), x.control_points().end());
+  return diagonal(all);
+}
+
+std::string output(const std::string& name) { return std::string(QUADPART_TEST_OUTPUT_DIR) + "/" + name; }
+
+#ifdef QUADPART_HAVE_OCCT
+// Every face of `shape` as a B-spline surface, in exploration order.
+std::vector<Handle(Geom_BSplineSurface)> bspline_faces(const TopoDS_Shape& shape, int& other_faces) {
+  std::vector<Handle(Geom_BSplineSurface)> out;
+  other_faces = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    TopLoc_Location loc;
+    Handle(Geom_Surface) s = BRep_Tool::Surface(TopoDS::Face(ex.Current()), loc);
+    if (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
+    Handle(Geom_BSplineSurface) b = Handle(Geom_BSplineSurface)::DownCast(s);
+    if (b.IsNull() || !loc.IsIdentity()) ++other_faces;
+    else out.push_back(b);
+  }
+  return out;
+}
+
+// Largest distance between OCCT's and our evaluation, each OCCT face matched to the
+// surface it evaluates like (the readers need not keep the file order).
+void check_occt_evaluation(const std::vector<Handle(Geom_BSplineSurface)>& faces, const std::vector<Bspline_surface>& ours,
+                           double diag) {
+  BOOST_TEST_REQUIRE(faces.size() == ours.size());
+  std::vector<bool> used(ours.size(), false);
+  for (const Handle(Geom_BSplineSurface)& f : faces) {
+    double u1, u2, v1, v2;
+    f->Bounds(u1, u2, v1, v2);
+    std::size_t best = ours.size();
+    double best_err = 1e300;
+    for (std::size_t k = 0; k < ours.size(); ++k) {
+      if (used[k]) continue;
+      const Bspline_surface& s = ours[k];
+      if (std::abs(u1) > 1e-12 || std::abs(v1) > 1e-12 || std::abs(u2 - s.u_max()) > 1e-12 || std::abs(v2 - s.v_max()) > 1e-12)
+        continue;
+      double err = 0;
+      for (double a : {0.0, 0.137, 0.5, 0.77, 1.0})
+        for (double b : {0.0, 0.29, 0.61, 1.0}) {
+          const double u = a * s.u_max(), v = b * s.v_max();
+          gp_Pnt p = f->Value(u, v);
+          err = std::max(err, norm(Vec3(p.X(), p.Y(), p.Z()) - s.evaluate(u, v)));
+        }
+      if (err < best_err) best_err = err, best = k;
+    }
+    BOOST_TEST_REQUIRE(best < ours.size());
+    used[best] = true;
+    BOOST_TEST(f->UDegree() == 3);
+    BOOST_TEST(f->VDegree() == 3);
+    BOOST_TEST(f->NbUPoles() == ours[best].num_control_points_u());
+    BOOST_TEST(f->NbVPoles() == ours[best].num_control_points_v());
+    BOOST_TEST(best_err <= 1e-9 * diag);
+  }
+}
+#endif
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(fitting)
+BOOST_AUTO_TEST_SUITE(cad_export)
+
+BOOST_AUTO_TEST_CASE(iges_fixed_column_format) {
+  const std::vector<Bspline_surface> surfaces = test_surfaces(true);
+  std::ostringstream out;
+  write_iges(out, surfaces);
+  std::istringstream in(out.str());
+  std::string line;
+  std::map<char, int> count;
+  int bad_width = 0, bad_sequence = 0, entities = 0;
+  char last = 'S';
+  std::string order = "SGDPT";
+  while (std::getline(in, line)) {
+    if (line.size() != 80) ++bad_width;
+    const char section = line[72];
+    if (order.find(section) < order.find(last)) ++bad_sequence;
+    last = section;
+    if (std::stoi(line.substr(73)) != ++count[section]) ++bad_sequence;
+    if (section == 'D' && count['D'] % 2 == 1 && std::stoi(line.substr(0, 8)) == 128) ++entities;
+    if (section == 'P') {  // DE pointer of a parameter line points at an odd DE line
+      int de = std::stoi(line.substr(65, 7));
+      if (de % 2 != 1) ++bad_sequence;
+    }
+    if (section == 'T') {
+      char expect[40];
+      std::snprintf(expect, sizeof expect, "S%7dG%7dD%7dP%7d", count['S'], count['G'], count['D'], count['P']);
+      BOOST_TEST(line.substr(0, 32) == std::string(expect));
+    }
+  }
+  BOOST_TEST(bad_width == 0);
+  BOOST_TEST(bad_sequence == 0);
+  BOOST_TEST(count['T'] == 1);
+  BOOST_TEST(entities == static_cast<int>(surfaces.size()));
+  BOOST_TEST(count['D'] == 2 * static_cast<int>(surfaces.size()));
+  // writing a clamped surface with uniform knots is refused
+  Iges_options uniform;
+  uniform.knot_form = Knot_form::uniform;
+  std::ostringstream sink;
+  BOOST_CHECK_THROW(write_iges(sink, surfaces, uniform), Invalid_parameter);
+  BOOST_TEST(internal::cad_real(1) == "1.");
+  BOOST_TEST(internal::cad_real(-2.5e-20) == "-2.5E-20");
+  BOOST_TEST(std::stod(internal::cad_real(0.1)) == 0.1);
+}
+
+BOOST_AUTO_TEST_CASE(step_structure) {
+  const std::vector<Bspline_surface> surfaces = test_surfaces(true);
+  std::ostringstream out;
+  write_step(out, surfaces);
+  const std::string s = out.str();
+  auto occurrences = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+    return n;
+  };
+  BOOST_TEST(s.rfind("ISO-10303-21;", 0) == 0);
+  BOOST_TEST(occurrences("B_SPLINE_SURFACE_WITH_KNOTS(") == surfaces.size());
+  BOOST_TEST(occurrences("ADVANCED_FACE(") == surfaces.size());
+  BOOST_TEST(occurrences("OPEN_SHELL(") == surfaces.size());
+  BOOST_TEST(occurrences("EDGE_CURVE(") == 4 * surfaces.size());
+  BOOST_TEST(occurrences("AUTOMOTIVE_DESIGN") == 1);
+  BOOST_TEST(s.find("END-ISO-10303-21;") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(opencascade_reads_what_we_write) {
+#ifndef QUADPART_HAVE_OCCT
+  BOOST_TEST_MESSAGE("OpenCASCADE not found at configure time: exported files not read back");
+#else
+  for (Knot_form form : {Knot_form::clamped, Knot_form::uniform}) {
+    // uniform knots can be written for uniform-form surfaces only (the interpolants)
+    const std::vector<Bspline_surface> surfaces = test_surfaces(form == Knot_form::clamped);
+    const double diag = control_diagonal(surfaces);
+    const std::string tag = form == Knot_form::clamped ? "clamped" : "uniform";
+
+    Iges_options io;
+    io.knot_form = form;
+    write_iges(output("surfaces_" + tag + ".igs"), surfaces, io);
+    IGESControl_Reader ir;
+    BOOST_TEST_REQUIRE(ir.ReadFile(output("surfaces_" + tag + ".igs").c_str()) == IFSelect_RetDone);
+    ir.TransferRoots();
+    int other = 0;
+    auto igs_faces = bspline_faces(ir.OneShape(), other);
+    BOOST_TEST(other == 0);
+    BOOST_TEST_MESSAGE("IGES (" << tag << "): " << igs_faces.size() << " B-spline faces");
+    check_occt_evaluation(igs_faces, surfaces, diag);
+
+    Step_options so;
+    so.knot_form = form;
+    write_step(output("surfaces_" + tag + ".step"), surfaces, so);
+    STEPControl_Reader sr;
+    BOOST_TEST_REQUIRE(sr.ReadFile(output("surfaces_" + tag + ".step").c_str()) == IFSelect_RetDone);
+    BOOST_TEST(sr.NbRootsForTransfer() >= 1);
+    sr.TransferRoots();
+    auto stp_faces = bspline_faces(sr.OneShape(), other);
+    BOOST_TEST(other == 0);
+    BOOST_TEST_MESSAGE("STEP (" << tag << "): " << stp_faces.size() << " B-spline faces");
+    check_occt_evaluation(stp_faces, surfaces, diag);
+  }
+#endif
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+BOOST_AUTO_TEST_SUITE_END()
