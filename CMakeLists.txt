@@ -19,6 +19,7 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # the parallel enumerator uses std::thread
 
 add_library(quadpart INTERFACE)
 add_library(quadpart::quadpart ALIAS quadpart)
@@ -26,7 +27,7 @@ target_compile_features(quadpart INTERFACE cxx_std_17)
 target_include_directories(quadpart INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(quadpart INTERFACE CGAL::CGAL Boost::graph Eigen3::Eigen)
+target_link_libraries(quadpart INTERFACE CGAL::CGAL Boost::graph Eigen3::Eigen Threads::Threads)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

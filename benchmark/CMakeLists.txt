@@ -12,3 +12,8 @@ target_link_libraries(bench_fitting PRIVATE quadpart::quadpart)
 add_executable(bench_tracing bench_tracing.cpp)
 target_link_libraries(bench_tracing PRIVATE quadpart::quadpart)
 target_compile_definitions(bench_tracing PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")
+
+# Motorcycle-graph enumeration (thesis 4.3.1): graphs per second with G_W, 2-thread speed-up.
+find_package(Threads REQUIRED)
+add_executable(bench_enumeration bench_enumeration.cpp)
+target_link_libraries(bench_enumeration PRIVATE quadpart::quadpart Threads::Threads)

@@ -5,6 +5,7 @@
 
 #include "cli_common.h"
 
+#include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/write_deviation_ply.h>
@@ -36,7 +37,15 @@ struct Partition_result {
   quadpart::Patch_layout layout;
   double global_cost = 0;
   ordered_json stages = ordered_json::array();
+  ordered_json enumeration;  //!< report.json's `enumeration` block (enum only)
 };
+
+//! Keys of the parameter table whose stage is not built yet, per pipeline: setting one
+//! is an error, never silently ignored, and they are not reported as effective.
+inline std::vector<std::string> unbuilt_keys(const std::string& pipeline) {
+  if (pipeline == "enum") return {"feature_curve_angle", "min_feature_length", "ev_clearance", "eta", "chi"};
+  return {};
+}
 
 inline double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -53,6 +62,19 @@ inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     r.graph = trace_motorcycle_graph(m, {}, Constant_speed{}, Crease_branching(params.get_real("crease_angle", pipeline)));
   } else if (pipeline == "sc") {
     r.graph = trace_motorcycle_graph(m, {}, Speed_control(theta, params.get_real("gamma", pipeline)));
+  } else if (pipeline == "enum") {
+    // Whole-mesh enumeration (thesis 4.3.1); past max_graphs or time_limit_s it is a
+    // clear error until cut-and-merge (4.3.2) exists.
+    Enumeration_options eo;
+    eo.max_graphs = static_cast<std::uint64_t>(params.get_integer("max_graphs", pipeline));
+    eo.time_limit_s = params.get_real("time_limit_s", pipeline);
+    eo.threads = static_cast<unsigned>(params.get_integer("threads", pipeline));
+    eo.cost = {params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
+    Optimal_motorcycle_graph o = find_optimal_motorcycle_graph(m, eo);
+    r.graph = std::move(o.graph);
+    r.enumeration = {{"graphs", o.search.graphs}, {"nodes", o.search.nodes}, {"submeshes", 1},
+                     {"converged", o.search.converged}, {"fallback", nullptr},
+                     {"separatrices", o.coordinates.size()}, {"seconds", o.search.seconds}};
   } else {
     throw Not_available("pipeline " + pipeline + " is not available yet");
   }
@@ -98,8 +120,12 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   Parameter_values params;
   for (const std::string& s : sets) params.set(s);
   params.require_used_by(pipeline, fit);
-  if (pipeline != "mcg" && pipeline != "emg" && pipeline != "sc")
+  if (pipeline != "mcg" && pipeline != "emg" && pipeline != "sc" && pipeline != "enum")
     throw Not_available("pipeline " + pipeline + " is not available yet");
+  const std::vector<std::string> unbuilt = unbuilt_keys(pipeline);
+  for (const std::string& key : unbuilt)
+    if (params.is_set(key))
+      throw Not_available("parameter '" + key + "' of pipeline " + pipeline + " belongs to a stage that is not built yet");
 
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
@@ -143,6 +169,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   ordered_json pj = ordered_json::object();
   for (const auto& kv : params.effective(pipeline, fit)) {
     const Parameter_spec& spec = *kv.first;
+    if (std::find(unbuilt.begin(), unbuilt.end(), spec.key) != unbuilt.end()) continue;
     if (spec.kind == Parameter_kind::real) pj[spec.key] = std::stod(kv.second);
     else if (spec.kind == Parameter_kind::integer) pj[spec.key] = std::stoll(kv.second);
     else pj[spec.key] = kv.second;
@@ -174,6 +201,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
                      {"mesh_to_surface", {{"rms", deviation.mesh_to_surface.rms}, {"max", deviation.mesh_to_surface.max}}}};
   }
   report["stages"] = r.stages;
+  if (!r.enumeration.is_null()) report["enumeration"] = r.enumeration;
 
   make_directory(dir);
   std::ostringstream ids;

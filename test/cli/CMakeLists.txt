@@ -38,3 +38,10 @@ endforeach()
 add_test(NAME cli_partition_key_of_other_pipeline COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;mcg\;--set\;gamma=0.1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=no\ effect
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# enum: whole-mesh enumeration on a generated box (4.3.1), and the clear error past a limit.
+add_test(NAME cli_partition_enum_box COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/enum_box
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/enum.cmake)
+add_test(NAME cli_partition_enum_limit COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;enum\;--set\;time_limit_s=1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=time_limit_s
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -1,0 +1,21 @@
+# quadpart partition --pipeline enum on a 3x3-subdivided box: the optimum is the cube's
+# 12 edges (G_W = 36 edges x -pi/2), valid, with the enumeration block.
+execute_process(COMMAND ${QP} generate box ${OUT}.off --k 3 RESULT_VARIABLE rc)
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${QP} partition ${OUT}.off --pipeline enum --out ${OUT}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit ${rc}\n${out}\n${err}")
+endif()
+file(READ ${OUT}/report.json r)
+string(JSON valid GET "${r}" valid)
+string(JSON patches GET "${r}" patches)
+string(JSON cost GET "${r}" global_cost)
+string(JSON converged GET "${r}" enumeration converged)
+string(JSON fallback TYPE "${r}" enumeration fallback)
+if(NOT valid STREQUAL "ON" OR NOT patches EQUAL 6 OR NOT converged STREQUAL "ON" OR NOT fallback STREQUAL "NULL")
+  message(FATAL_ERROR "unexpected report: ${r}")
+endif()
+if(NOT (cost GREATER -56.55) OR NOT (cost LESS -56.54))
+  message(FATAL_ERROR "G_W ${cost}, expected -56.55")
+endif()
