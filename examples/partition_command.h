@@ -8,6 +8,7 @@
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/write_deviation_ply.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
@@ -17,6 +18,7 @@
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/parameter_table.h>
+#include <quadpart/partition_path_flipping.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <nlohmann/json.hpp>
@@ -38,6 +40,8 @@ struct Partition_result {
   double global_cost = 0;
   ordered_json stages = ordered_json::array();
   ordered_json enumeration;  //!< report.json's `enumeration` block (enum only)
+  ordered_json reference;    //!< report.json's `reference` block (pf only)
+  bool has_layout = false;
 };
 
 //! Keys of the parameter table whose stage is not built yet, per pipeline: setting one
@@ -75,10 +79,34 @@ inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     r.enumeration = {{"graphs", o.search.graphs}, {"nodes", o.search.nodes}, {"submeshes", 1},
                      {"converged", o.search.converged}, {"fallback", nullptr},
                      {"separatrices", o.coordinates.size()}, {"seconds", o.search.seconds}};
+  } else if (pipeline == "pf") {
+    // Thesis 4.2: feature-curve seeds + SC, greedy (or random) path flipping, flat-path removal.
+    Path_flipping_partition_options o;
+    o.feature_curve_angle = params.get_real("feature_curve_angle", pipeline);
+    o.min_feature_length = static_cast<std::size_t>(params.get_integer("min_feature_length", pipeline));
+    o.alpha = params.get_real("alpha", pipeline);
+    o.epsilon = params.get_real("epsilon", pipeline);
+    o.gamma = params.get_real("gamma", pipeline);
+    o.eta = params.get_real("eta", pipeline);
+    o.search = params.get("search", pipeline) == "random" ? Pf_search::random : Pf_search::greedy;
+    o.seed = static_cast<std::uint32_t>(params.get_integer("seed", pipeline));
+    if (params.is_set("features")) o.feature_edges = read_feature_edges(params.get("features", pipeline));
+    Path_flipping_partition pf = partition_path_flipping(m, o);
+    r.graph = std::move(pf.graph);
+    r.layout = std::move(pf.layout);
+    r.has_layout = true;
+    for (const Pipeline_stage& st : pf.stages)
+      r.stages.push_back({{"name", st.name}, {"global_cost", st.global_cost}, {"paths", st.paths},
+                          {"patches", st.patches}, {"ms", st.milliseconds}});
+    r.reference = {{"mcg", {{"global_cost", pf.reference_cost}, {"patches", pf.reference_patches},
+                            {"paths", pf.reference_paths}}}};
+    Path_cost_parameters cost{o.alpha, o.epsilon};
+    r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
+    return r;
   } else {
     throw Not_available("pipeline " + pipeline + " is not available yet");
   }
-  r.layout = compute_patch_layout(m, r.graph);
+  if (!r.has_layout) r.layout = compute_patch_layout(m, r.graph);
   Path_cost_parameters cost{params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
   r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
   r.stages.push_back({{"name", "tracing"},
@@ -120,7 +148,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   Parameter_values params;
   for (const std::string& s : sets) params.set(s);
   params.require_used_by(pipeline, fit);
-  if (pipeline != "mcg" && pipeline != "emg" && pipeline != "sc" && pipeline != "enum")
+  if (pipeline == "bimonotone")
     throw Not_available("pipeline " + pipeline + " is not available yet");
   const std::vector<std::string> unbuilt = unbuilt_keys(pipeline);
   for (const std::string& key : unbuilt)
@@ -202,6 +230,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   }
   report["stages"] = r.stages;
   if (!r.enumeration.is_null()) report["enumeration"] = r.enumeration;
+  if (!r.reference.is_null()) report["reference"] = r.reference;
 
   make_directory(dir);
   std::ostringstream ids;

@@ -185,9 +185,9 @@ int run_demo(const std::string& dir) {
   if (rc != 0) return rc;
   rc = run_base_complex(mesh, dir);
   if (rc != 0) return rc;
-  // The most complete pipeline built so far: speed-controlled motorcycle graph, then
-  // one interpolating bicubic B-spline per patch and the deviation report.
-  return cli::run_partition_command(mesh, "sc", {}, true, dir);
+  // The full path-flipping pipeline (thesis 4.2), then one interpolating bicubic
+  // B-spline per patch and the deviation report.
+  return cli::run_partition_command(mesh, "pf", {}, true, dir);
 }
 
 } // namespace

@@ -21,15 +21,15 @@ add_test(NAME cli_partition_bad_value COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
 
 # partition on a real mesh: outputs, report.json keys, determinism (two runs).
-foreach(pipeline mcg emg sc)
+foreach(pipeline mcg emg sc pf)
   add_test(NAME cli_partition_${pipeline} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DPIPELINE=${pipeline}
     -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -DOUT=${OUT}/partition_${pipeline}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/partition.cmake)
 endforeach()
 add_test(NAME cli_partition_torus COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DSHAPE=torus -DOUT=${OUT}/torus
   -P ${CMAKE_CURRENT_SOURCE_DIR}/torus.cmake)
-add_test(NAME cli_partition_pf_not_yet COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
-  -DARGS=partition\;--pipeline\;pf\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=not\ available
+add_test(NAME cli_partition_bimonotone_not_yet COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;bimonotone\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=not\ available
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 foreach(method interpolate approximate)
   add_test(NAME cli_partition_fit_${method} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMETHOD=${method}
@@ -45,3 +45,12 @@ add_test(NAME cli_partition_enum_box COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=$
 add_test(NAME cli_partition_enum_limit COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;enum\;--set\;time_limit_s=1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=time_limit_s
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# pf: stage names and costs never rising, the MCG reference, random search reproducible,
+# user feature edges read from a file (and a bad file named).
+add_test(NAME cli_partition_pf_stages COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -DOUT=${OUT}/pf -P ${CMAKE_CURRENT_SOURCE_DIR}/pf.cmake)
+file(WRITE ${OUT}/bad_features.txt "0 1\n2 x\n")
+add_test(NAME cli_partition_pf_bad_features COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;pf\;--set\;features=${OUT}/bad_features.txt\;--out\;${OUT}/p -DEXPECT_RC=2
+  -DEXPECT_TEXT=line\ 2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

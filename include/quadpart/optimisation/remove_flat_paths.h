@@ -1,0 +1,106 @@
+//! \file optimisation/remove_flat_paths.h
+//! Removal of flat paths (thesis 4.2.3, "Removal of Flat Paths"): paths whose cost F(W)
+//! exceeds η are removed, the highest first. A removal is refused when it would leave
+//! two consecutive edges of an extraordinary vertex off the graph ("no two consecutive
+//! edges at an extraordinary vertex are removed"); the paths left dangling by it (those
+//! whose end vertex was on the removed path) are extended by MCG tracing, as in a PF
+//! operation (optimisation/internal/path_set_editor.h); a removal that raises G_W, or
+//! that leaves an invalid layout, is undone and the next path is tried
+//! (reference/ERRATA.md, 4.2.3/4.3.4: η is in the units of F(W) and may be negative).
+//! Fixed paths (feature curves) are never removed.
+#ifndef QUADPART_OPTIMISATION_REMOVE_FLAT_PATHS_H
+#define QUADPART_OPTIMISATION_REMOVE_FLAT_PATHS_H
+
+#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/path_cost.h>
+#include <quadpart/optimisation/internal/path_set_editor.h>
+
+#include <algorithm>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace quadpart {
+
+//! Options of `remove_flat_paths` (DESIGN.md: eta, alpha, epsilon).
+struct Flat_path_removal_options {
+  Path_cost_parameters cost;
+  double eta = 0.1;           //!< η: paths with F(W) > η are candidates
+  double tolerance = 1e-9;    //!< a removal may not raise G_W by more than this
+  Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
+};
+
+struct Flat_path_removal_result {
+  Motorcycle_graph graph;
+  double initial_cost = 0.0, final_cost = 0.0;
+  std::size_t removed = 0;  //!< paths removed
+  std::size_t refused = 0;  //!< removals refused (extraordinary vertex, G_W, layout)
+};
+
+namespace internal {
+//! No two consecutive edges of an extraordinary vertex off the graph (mesh-boundary
+//! edges are graph edges).
+inline bool extraordinary_edges_kept(const Quad_topology& t, const std::vector<std::uint8_t>& on_graph, index_t v) {
+  if (!t.is_extraordinary(v)) return true;
+  index_t o = t.vertex_halfedge(v);
+  const int n = t.valence(v);
+  for (int k = 0; k < n; ++k, o = t.rotate_ccw(o)) {
+    const index_t o2 = t.rotate_ccw(o);
+    if (!on_graph[t.edge(o)] && !on_graph[t.edge(o2)]) return false;
+  }
+  return true;
+}
+} // namespace internal
+
+//! Removes flat paths from `g` (traced with `speed`). G_W never rises.
+template <typename SpeedPolicy>
+Flat_path_removal_result remove_flat_paths(const Quad_mesh& m, const std::vector<double>& theta,
+                                           const SpeedPolicy& speed, Motorcycle_graph g,
+                                           const Flat_path_removal_options& o = {}) {
+  const Quad_topology& t = m.topology;
+  internal::Path_set_editor<SpeedPolicy> ed(m, theta, speed, std::move(g), o.cost, o.right_hand_rule);
+  Flat_path_removal_result res;
+  res.initial_cost = ed.global_cost();
+  // A refused path is identified by its seed halfedge and length; it is tried again only
+  // after it changed.
+  std::set<std::pair<index_t, std::size_t>> refused;
+  for (;;) {
+    std::vector<std::pair<double, index_t>> cand;
+    const auto& paths = ed.graph().paths;
+    for (index_t p = 0; p < static_cast<index_t>(paths.size()); ++p)
+      if (paths[p].kind != Seed_kind::fixed && ed.path_cost_of(p) > o.eta &&
+          !refused.count({paths[p].seed_halfedge, paths[p].halfedges.size()}))
+        cand.emplace_back(-ed.path_cost_of(p), p);
+    std::sort(cand.begin(), cand.end());
+    bool applied = false;
+    for (const auto& c : cand) {
+      const index_t p = c.second;
+      internal::Edit_result r = ed.evaluate({p, 0, true});
+      bool ok = r.delta <= o.tolerance;
+      std::vector<std::uint8_t> flags;
+      if (ok) {
+        flags = ed.edge_flags_after(r);
+        for (index_t v : {ed.graph().paths[p].vertices.front(), ed.graph().paths[p].vertices.back()})
+          ok = ok && internal::extraordinary_edges_kept(t, flags, v);
+      }
+      ok = ok && compute_patch_layout(m, flags).checks.all();
+      if (!ok) {
+        ++res.refused;
+        refused.insert({ed.graph().paths[p].seed_halfedge, ed.graph().paths[p].halfedges.size()});
+        continue;
+      }
+      ed.apply(r);
+      ++res.removed;
+      applied = true;
+      break;
+    }
+    if (!applied) break;
+  }
+  res.final_cost = ed.global_cost();
+  res.graph = ed.graph();
+  return res;
+}
+
+} // namespace quadpart
+
+#endif
