@@ -17,3 +17,8 @@ target_compile_definitions(bench_tracing PRIVATE QUADPART_DATA_DIR="${QUADPART_D
 find_package(Threads REQUIRED)
 add_executable(bench_enumeration bench_enumeration.cpp)
 target_link_libraries(bench_enumeration PRIVATE quadpart::quadpart Threads::Threads)
+
+# The path-flipping pipeline per stage (issue "Path-flipping pipeline").
+add_executable(bench_path_flipping bench_path_flipping.cpp)
+target_link_libraries(bench_path_flipping PRIVATE quadpart::quadpart)
+target_compile_definitions(bench_path_flipping PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")

@@ -3,6 +3,8 @@
 // and times as ratios against reading the file in the same process.
 //
 //   bench_structure [--repeat N] [--data DIR]
+#include "bench_common.h"
+
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/make_quad_meshes.h>
@@ -16,18 +18,7 @@
 #include <vector>
 
 using namespace quadpart;
-using Clock = std::chrono::steady_clock;
 
-template <typename F>
-double best_ms(int repeat, F&& f) {
-  double best = 1e300;
-  for (int r = 0; r < repeat; ++r) {
-    auto t0 = Clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  }
-  return best;
-}
 
 void row(const std::string& name, const Polygon_soup& soup, double read_ms, int repeat) {
   Quad_mesh m;

@@ -5,6 +5,8 @@
 // real meshes) in the same process.
 //
 //   bench_tracing [--repeat N] [--data DIR]
+#include "bench_common.h"
+
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/layout/patch_layout.h>
@@ -19,18 +21,7 @@
 #include <string>
 
 using namespace quadpart;
-using Clock = std::chrono::steady_clock;
 
-template <typename F>
-double best_ms(int repeat, F&& f) {
-  double best = 1e300;
-  for (int r = 0; r < repeat; ++r) {
-    auto t0 = Clock::now();
-    f();
-    best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  }
-  return best;
-}
 
 void row(const std::string& name, const Polygon_soup& soup, double read_ms, int repeat) {
   Quad_mesh m;
