@@ -33,3 +33,14 @@ side_by_side() {  # side_by_side MESH OUT.png PIPELINE...
 }
 
 side_by_side "$meshes/fandisk_pmp.off" doc/images/fandisk_mcg_sc.png mcg sc
+side_by_side "$meshes/fandisk_pmp.off" doc/images/fandisk_mcg_sc_pf.png mcg sc pf
+side_by_side "$meshes/joint.obj" doc/images/joint_mcg_pf.png mcg pf
+side_by_side "$meshes/bolt.obj" doc/images/bolt_mcg_pf.png mcg pf
+
+# Deviation of the pf layout's interpolating B-splines from the mesh (vertex colours).
+"$tool" partition "$meshes/fandisk_pmp.off" --pipeline pf --fit --out "$work/fit" >/dev/null
+xvfb-run -a f3d --output=doc/images/fandisk_pf_deviation.png --scalars=RGB --comp=-2 --bg-color=1,1,1 \
+  --camera-azimuth-angle=40 --camera-elevation-angle=30 --resolution=640,520 "$work/fit/deviation.ply" >/dev/null 2>&1
+convert doc/images/fandisk_pf_deviation.png -gravity North -pointsize 22 -annotate +0+8 \
+  "fandisk_pmp: pf, distance of the B-splines to the mesh" doc/images/fandisk_pf_deviation.png
+echo "wrote doc/images/fandisk_pf_deviation.png"
