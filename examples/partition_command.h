@@ -7,6 +7,7 @@
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
+#include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/write_deviation_ply.h>
@@ -165,6 +166,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   auto t2 = Clock::now();
   Patch_surfaces fitted;
   Deviation_report deviation;
+  Patch_continuity continuity;
   std::string method;
   if (fit && r.layout.checks.all()) {
     method = params.get("fit", pipeline);
@@ -173,6 +175,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
     fo.approximation.control_ratio = params.get_real("control_ratio", pipeline);
     fitted = fit_bspline_patches(m, r.layout, fo);
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
+    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces);
   }
   auto t3 = Clock::now();
 
@@ -226,7 +229,10 @@ inline int run_partition_command(const std::string& path, const std::string& pip
                      {"bbox_diagonal", deviation.bbox_diagonal},
                      {"relative", {{"rms", deviation.relative(deviation.both.rms)}, {"max", deviation.relative(deviation.both.max)}}},
                      {"surface_to_mesh", {{"rms", deviation.surface_to_mesh.rms}, {"max", deviation.surface_to_mesh.max}}},
-                     {"mesh_to_surface", {{"rms", deviation.mesh_to_surface.rms}, {"max", deviation.mesh_to_surface.max}}}};
+                     {"mesh_to_surface", {{"rms", deviation.mesh_to_surface.rms}, {"max", deviation.mesh_to_surface.max}}},
+                     {"continuity", {{"shared_edges", continuity.shared_edges},
+                                     {"g0_gap", {{"rms", continuity.g0.rms}, {"max", continuity.g0.max}}},
+                                     {"g1_angle_deg", {{"rms", continuity.g1_deg.rms}, {"max", continuity.g1_deg.max}}}}}};
   }
   report["stages"] = r.stages;
   if (!r.enumeration.is_null()) report["enumeration"] = r.enumeration;
