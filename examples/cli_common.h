@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace cli {
 
@@ -37,7 +38,17 @@ inline quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
   if (shape == "torus") return make_structured_torus(k ? 2 * k : 24, k ? k : 12);
   if (shape == "lshape") return make_l_shape(k ? k : 2);
   if (shape == "cross") return make_voxel_cross(k ? k : 2);
-  if (shape == "sample") return make_voxel_cross(2);
+  if (shape == "sample") {
+    // An L-shaped block of 4x4x4-voxel cubes: flat faces split into grids, sharp 90-degree
+    // creases, valence-3 and -5 extraordinary vertices; one Catmull-Clark-free surface.
+    const int n = k ? k : 4;
+    std::vector<Voxel> voxels;
+    for (int x = 0; x < 2 * n; ++x)
+      for (int y = 0; y < 2 * n; ++y)
+        for (int z = 0; z < n; ++z)
+          if (x < n || y < n) voxels.push_back({x, y, z});
+    return make_voxel_surface(voxels, 0);
+  }
   throw Invalid_parameter("unknown shape '" + shape + "' (box, grid, torus, lshape, cross, sample)");
 }
 

@@ -180,7 +180,7 @@ int run_demo(const std::string& dir) {
   const std::string mesh = dir + "/sample.off";
   Polygon_soup soup = cli::generate_shape("sample", 0);
   cli::write_off(mesh, soup);
-  std::cout << "quadpart demo: bundled sample mesh (a Catmull-Clark refined voxel shape) -> " << mesh << "\n";
+  std::cout << "quadpart demo: bundled sample mesh (a generated L-shaped block with sharp creases) -> " << mesh << "\n";
   int rc = run_check(mesh, false);
   if (rc != 0) return rc;
   rc = run_base_complex(mesh, dir);
