@@ -147,6 +147,15 @@ Path_flipping_result flip_paths(const Quad_mesh& m, const std::vector<double>& t
   res.initial_cost = ed.global_cost();
   std::mt19937 rng(o.seed);
   internal::Edit_result r;
+  // Applies the evaluated edit `r` unless its layout is invalid (counted as rejected).
+  auto apply_if_valid = [&] {
+    if (!internal::layout_valid_after(m, ed, r)) {
+      ++res.rejected_invalid;
+      return false;
+    }
+    ed.apply(r);
+    return true;
+  };
   while (res.operations < o.max_operations) {
     std::vector<Pf_operation> ops = internal::pf_operations(ed);
     bool applied = false;
@@ -159,13 +168,7 @@ Path_flipping_result flip_paths(const Quad_mesh& m, const std::vector<double>& t
       std::sort(lowering.begin(), lowering.end());
       for (const auto& c : lowering) {
         internal::evaluate_pf(ed, {std::get<1>(c), std::get<2>(c)}, r);
-        if (!internal::layout_valid_after(m, ed, r)) {
-          ++res.rejected_invalid;
-          continue;
-        }
-        ed.apply(r);
-        applied = true;
-        break;
+        if ((applied = apply_if_valid())) break;
       }
     } else {
       // Fisher-Yates with the engine's raw output: the same order on every platform.
@@ -173,13 +176,7 @@ Path_flipping_result flip_paths(const Quad_mesh& m, const std::vector<double>& t
       for (const Pf_operation& op : ops) {
         ++res.evaluated;
         if (!internal::evaluate_pf(ed, op, r) || !(r.delta < -o.tolerance)) continue;
-        if (!internal::layout_valid_after(m, ed, r)) {
-          ++res.rejected_invalid;
-          continue;
-        }
-        ed.apply(r);
-        applied = true;
-        break;
+        if ((applied = apply_if_valid())) break;
       }
     }
     if (!applied) break;
