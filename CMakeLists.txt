@@ -45,11 +45,13 @@ install(FILES "${CMAKE_BINARY_DIR}/quadpartConfig.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/quadpart)
 
+if(QUADPART_BUILD_TESTS)
+  enable_testing()  # before examples/, whose programs CTest runs too
+endif()
 if(QUADPART_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 if(QUADPART_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test)
 endif()
 if(QUADPART_BUILD_BENCHMARKS)

@@ -47,3 +47,61 @@ xvfb-run -a f3d --output=doc/images/fandisk_pf_deviation.png --scalars=RGB --com
 convert doc/images/fandisk_pf_deviation.png -gravity North -pointsize 22 -annotate +0+8 \
   "fandisk_pmp: pf, distance of the B-splines to the mesh" doc/images/fandisk_pf_deviation.png
 echo "wrote doc/images/fandisk_pf_deviation.png"
+
+# G_W by pf stage on the CAD meshes (report.json: reference.mcg and stages[*]), as
+# G_W per path, the mean path cost F(W) of thesis 4.1. Drawn as SVG (no plotting
+# library needed) and rasterised by ImageMagick.
+gw_args=()
+for m in fandisk_pmp.off fandisk_qex.obj drillhole.off joint.obj bolt.obj lamp.obj; do
+  n=${m%.*}
+  "$tool" partition "$meshes/$m" --pipeline pf --out "$work/gw-$n" >/dev/null
+  gw_args+=("$n=$work/gw-$n/report.json")
+done
+python3 - "$work/gw_by_stage.svg" "${gw_args[@]}" <<'PY'
+import json, sys, math
+# usage: gw.py OUT.svg name=report.json ...
+out = sys.argv[1]
+rows = []
+for a in sys.argv[2:]:
+    name, path = a.split('=', 1)
+    r = json.load(open(path))
+    st = {s['name']: s for s in r['stages']}
+    mcg = r['reference']['mcg']
+    vals = [mcg['global_cost'] / mcg['paths']] + [st[k]['global_cost'] / st[k]['paths']
+            for k in ('tracing', 'path_flipping', 'flat_path_removal')]
+    rows.append((name, vals))
+labels = ['MCG (Eppstein, report reference)', 'pf tracing (SC + feature curves)', 'pf path flipping', 'pf flat-path removal']
+colours = ['#9e9e9e', '#4c78a8', '#f58518', '#54a24b']
+W, H = 1000, 560
+left, right, top, bottom = 80, 20, 70, 110
+lo = min(min(v) for _, v in rows); hi = max(0.0, max(max(v) for _, v in rows))
+lo = math.floor(lo); hi = math.ceil(hi) if hi > 0 else 0
+def y(v): return top + (hi - v) / (hi - lo) * (H - top - bottom)
+s = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}">',
+     f'<rect x="0" y="0" width="{W}" height="{H}" fill="white"/>',
+     f'<text x="{W/2}" y="28" font-family="DejaVu Sans" font-size="20" text-anchor="middle">'
+     'G_W per path (mean path cost, thesis 4.1) after each pf stage; lower is better</text>']
+for t in range(int(lo), int(hi) + 1):
+    s.append(f'<line x1="{left}" y1="{y(t):.1f}" x2="{W-right}" y2="{y(t):.1f}" stroke="{"#000000" if t == 0 else "#dddddd"}" stroke-width="{1.5 if t == 0 else 1}"/>')
+    s.append(f'<text x="{left-8}" y="{y(t)+5:.1f}" font-family="DejaVu Sans" font-size="14" text-anchor="end">{t}</text>')
+gw = (W - left - right) / len(rows)
+bw = gw * 0.8 / 4
+for i, (name, vals) in enumerate(rows):
+    x0 = left + i * gw + gw * 0.1
+    for k, v in enumerate(vals):
+        ya, yb = sorted((y(0), y(v)))
+        s.append(f'<rect x="{x0 + k*bw:.1f}" y="{ya:.1f}" width="{bw-2:.1f}" height="{max(yb-ya, 0.5):.1f}" fill="{colours[k]}"/>')
+        ty = yb + 14 if v < 0 else ya - 4
+        s.append(f'<text x="{x0 + k*bw + bw/2 - 1:.1f}" y="{ty:.1f}" font-family="DejaVu Sans" font-size="10" text-anchor="middle">{v:.2f}</text>')
+    s.append(f'<text x="{left + i*gw + gw/2:.1f}" y="{y(lo)+24:.1f}" font-family="DejaVu Sans" font-size="15" text-anchor="middle">{name}</text>')
+ly = H - 40
+for k, l in enumerate(labels):
+    lx = left + [0, 280, 555, 715][k]
+    s.append(f'<rect x="{lx}" y="{ly-12}" width="16" height="16" fill="{colours[k]}"/>')
+    s.append(f'<text x="{lx+22}" y="{ly+2}" font-family="DejaVu Sans" font-size="14">{l}</text>')
+s.append('</svg>')
+open(out, 'w').write('\n'.join(s))
+for name, vals in rows: print(name, ' '.join(f'{v:.3f}' for v in vals))
+PY
+convert "$work/gw_by_stage.svg" doc/images/gw_by_stage.png
+echo "wrote doc/images/gw_by_stage.png"

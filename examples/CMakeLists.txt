@@ -9,3 +9,22 @@ target_link_libraries(quadpart_cli PRIVATE quadpart::quadpart CLI11::CLI11 nlohm
 # results through the caller's property maps.
 add_executable(example_base_complex example_base_complex.cpp)
 target_link_libraries(example_base_complex PRIVATE quadpart::quadpart)
+
+# Library examples (doc/manual.md, "Examples"), each built and run by CTest on a
+# generated mesh: the three thesis pipelines on each mesh type, a custom pipeline,
+# fitting and CAD export, and an enumeration visitor with progress and early stop.
+find_package(OpenMesh REQUIRED CONFIG)
+set(QUADPART_EXAMPLES example_surface_mesh example_polyhedron example_openmesh example_custom_pipeline
+    example_fit_export example_enumeration_visitor)
+foreach(example IN LISTS QUADPART_EXAMPLES)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE quadpart::quadpart)
+endforeach()
+target_link_libraries(example_openmesh PRIVATE OpenMeshCore)
+if(QUADPART_BUILD_TESTS)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_output)
+  foreach(example IN LISTS QUADPART_EXAMPLES example_base_complex)
+    add_test(NAME ${example} COMMAND ${example})
+  endforeach()
+  set_tests_properties(example_fit_export PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_output)
+endif()

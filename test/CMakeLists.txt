@@ -16,7 +16,8 @@ file(GLOB_RECURSE QUADPART_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/optimisation/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cut/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/bimonotone/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/concepts/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/concepts/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
 add_executable(quadpart_tests test_main.cpp ${QUADPART_TEST_SOURCES})
 target_link_libraries(quadpart_tests PRIVATE quadpart::quadpart Boost::unit_test_framework OpenMeshCore)
 target_include_directories(quadpart_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -48,7 +49,7 @@ else()
 endif()
 
 # Each top-level suite is its own CTest test.
-set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout fitting enumeration optimisation cut bimonotone concepts)
+set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout fitting enumeration optimisation cut bimonotone concepts pipeline)
 foreach(suite IN LISTS QUADPART_TEST_SUITES)
   add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
 endforeach()

@@ -30,6 +30,8 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/patch_layout.h>
+#include <quadpart/pipeline/bimonotone_stages.h>
+#include <quadpart/pipeline/pipeline.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <chrono>
@@ -86,6 +88,35 @@ struct Bimonotone_partitioning {
   std::vector<double> theta;                 //!< θ(e), degrees (geometry/dihedral_angles.h)
 };
 
+//! The stages of the bi-monotone pipeline (thesis Fig. 3.2), each slot `Default` or a
+//! replacement model of `PipelineStage` (pipeline/bimonotone_stages.h).
+template <class Traits = Bimonotone_region_traits, class Emg = Default, class Features = Default, class Qrg = Default,
+          class Screening = Default, class Pci = Default>
+using Bimonotone_pipeline =
+    Pipeline<typename Default::Get<Emg, Emg_partition_stage>::type, Region_measure_stage<Traits>,
+             typename Default::Get<Features, Feature_detection_stage>::type,
+             typename Default::Get<Qrg, Qrg_stage<Traits>>::type,
+             typename Default::Get<Screening, Screening_stage>::type, Planar_detection_stage<Traits>,
+             typename Default::Get<Pci, Pci_stage<Traits>>::type>;
+
+//! The bi-monotone pipeline with the options `o` and the measures of `traits`.
+template <class Traits = Bimonotone_region_traits>
+Bimonotone_pipeline<Traits> make_bimonotone_pipeline(const Bimonotone_partition_options& o, const Traits& traits = Traits()) {
+  Bimonotone_pipeline<Traits> p(Emg_partition_stage{}, Region_measure_stage<Traits>(traits),
+                                Feature_detection_stage{}, Qrg_stage<Traits>(traits), Screening_stage{{o.nonflatness}},
+                                Planar_detection_stage<Traits>(traits), Pci_stage<Traits>(traits));
+  p.template stage<0>().options.crease_angle = o.crease_angle;
+  Feature_detection_options& fo = p.template stage<2>().options;
+  fo.nonflatness = o.nonflatness, fo.feature_length = o.feature_length, fo.feature_neighbours = o.feature_neighbours;
+  Qrg_options& qo = p.template stage<3>().options;
+  qo.shape = o.shape, qo.bounds = o.qrg_bounds, qo.seed_choice = o.qrg_seed_choice, qo.seed = o.seed;
+  qo.chord_direction = o.qrg_chord_direction;
+  p.template stage<5>().options.planarity = o.planarity;
+  p.template stage<6>().options.shape = o.shape, p.template stage<6>().options.planarity = o.planarity;
+  p.template enable<2>(o.feature_detection), p.template enable<4>(o.screening), p.template enable<6>(o.pci);
+  return p;
+}
+
 //! Runs the bi-monotone pipeline on a validated quad mesh.
 //! \tparam Traits a model of `BimonotoneRegionTraits`
 //! \throws Invalid_input for a structured torus component (DESIGN.md), Invalid_parameter
@@ -93,85 +124,13 @@ struct Bimonotone_partitioning {
 template <class Traits = Bimonotone_region_traits>
 Bimonotone_partitioning partition_bimonotone(const Quad_mesh& m, const Bimonotone_partition_options& o,
                                              const Traits& traits = Traits()) {
-  static_assert(check_bimonotone_region_traits<Traits>(), "Traits must model BimonotoneRegionTraits");
-  if (!(o.nonflatness >= 0.0) || !std::isfinite(o.nonflatness))
-    throw Invalid_parameter("nonflatness (T_Gamma) must be a non-negative number, got " + std::to_string(o.nonflatness));
-  if (!(o.shape >= 0.0))
-    throw Invalid_parameter("shape (P_beta) must be non-negative, got " + std::to_string(o.shape));
-  if (!(o.planarity >= 0.0) || !std::isfinite(o.planarity))
-    throw Invalid_parameter("planarity (T_Gamma0) must be a non-negative number, got " + std::to_string(o.planarity));
-  const Crease_branching branching(o.crease_angle);  // checks crease_angle
-
-  using clock = std::chrono::steady_clock;
-  auto ms = [](clock::time_point a) { return std::chrono::duration<double, std::milli>(clock::now() - a).count(); };
-  auto stage = [](Bimonotone_partitioning& r, const char* name, std::size_t partitions, double t) {
-    r.stages.push_back(Bimonotone_stage{name, partitions, t});
-  };
-  const Quad_topology& t = m.topology;
-  Bimonotone_partitioning r;
-
-  // 1. EMG (3.3).
-  auto t0 = clock::now();
-  r.graph = trace_motorcycle_graph(m, {}, Constant_speed{}, branching);
-  r.emg_layout = compute_patch_layout(m, r.graph);
-  stage(r, "emg", r.emg_layout.num_patches(), ms(t0));
-
-  r.face_normals = traits.face_normals(m);
-  r.face_nonflatness = traits.face_nonflatness(m, r.face_normals);
-  r.edge_normal_difference = traits.edge_normal_differences(m, r.face_normals);
-  r.theta = dihedral_angles(t, r.face_normals);
-
-  // 2. Feature detection (3.4).
-  if (o.feature_detection) {
-    auto t1 = clock::now();
-    Feature_detection_options fo;
-    fo.nonflatness = o.nonflatness;
-    fo.feature_length = o.feature_length;
-    fo.feature_neighbours = o.feature_neighbours;
-    r.features = detect_features(m, r.emg_layout, r.face_nonflatness, r.edge_normal_difference, r.theta, fo);
-    stage(r, "feature_detection", r.emg_layout.num_patches(), ms(t1));
-  }
-  if (r.features.edge_is_feature.empty()) r.features.edge_is_feature.assign(t.num_edges(), 0);
-
-  // 3. QRG (3.5).
-  auto t2 = clock::now();
-  Qrg_options qo;
-  qo.shape = o.shape;
-  qo.bounds = o.qrg_bounds;
-  qo.seed_choice = o.qrg_seed_choice;
-  qo.seed = o.seed;
-  qo.chord_direction = o.qrg_chord_direction;
-  r.qrg_layout = grow_quadrivial_regions(m, r.emg_layout, r.features.edge_is_feature, qo, traits);
-  stage(r, "qrg", r.qrg_layout.num_partitions(), ms(t2));
-
-  // 4. Screening of the EMG partition boundaries (3.6.2): screened edges join the
-  // feature curves, which every later partition must keep on its boundary.
-  std::vector<std::uint8_t> feature = r.features.edge_is_feature;
-  if (o.screening) {
-    auto t3 = clock::now();
-    r.edge_is_screened = screen_partition_boundaries(m, r.emg_layout, r.edge_normal_difference, o.nonflatness);
-    for (index_t e = 0; e < t.num_edges(); ++e)
-      if (r.edge_is_screened[e]) feature[e] = 1;
-    r.layout = make_bimonotone_layout(m, r.qrg_layout.face_partition, feature);
-    stage(r, "screening", r.layout.num_partitions(), ms(t3));
-  } else {
-    r.edge_is_screened.assign(t.num_edges(), 0);
-    r.layout = r.qrg_layout;
-  }
-
-  // Planar partitions (3.6.1, the detection half; merging is PCI's).
-  for (Bimonotone_partition& p : r.layout.partitions) p.planar = traits.is_planar(r.face_normals, p.faces, o.planarity);
-
-  // 5. PCI (3.6.1 planar merging, 3.6.3 partition growing in energy order), with the
-  // detected and the screened curves as barriers.
-  if (o.pci) {
-    auto t4 = clock::now();
-    Partition_configuration_options po;
-    po.shape = o.shape;
-    po.planarity = o.planarity;
-    r.layout = improve_partition_configuration(m, r.layout, r.face_nonflatness, r.face_normals, po, traits);
-    stage(r, "pci", r.layout.num_partitions(), ms(t4));
-  }
+  Pipeline_state s = make_bimonotone_pipeline(o, traits).run(m);
+  Bimonotone_state& b = s.bimonotone;
+  Bimonotone_partitioning r{std::move(s.graph), std::move(b.emg_layout), std::move(b.features),
+                            std::move(b.edge_is_screened), std::move(b.qrg_layout), std::move(b.layout), {},
+                            std::move(b.face_normals), std::move(b.face_nonflatness),
+                            std::move(b.edge_normal_difference), std::move(s.theta)};
+  for (const Stage_record& x : s.stages) r.stages.push_back(Bimonotone_stage{x.name, x.patches, x.milliseconds});
   return r;
 }
 

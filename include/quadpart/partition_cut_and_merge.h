@@ -40,6 +40,9 @@
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/partition_path_flipping.h>
+#include <quadpart/pipeline/cut_and_merge_stages.h>
+#include <quadpart/pipeline/path_flipping_stages.h>
+#include <quadpart/pipeline/pipeline.h>
 #include <quadpart/tracing/speed_policies.h>
 
 #include <chrono>
@@ -105,110 +108,51 @@ struct Cut_and_merge_partition {
   double t_cut_ms = 0, t_enum_ms = 0, t_flat_ms = 0, t_fallback_ms = 0;
 };
 
+//! The stages of `enum` (thesis Fig. 4.28), each slot `Default` or a replacement model
+//! of `PipelineStage`; `Fallback` runs when the merge does not converge.
+template <class Particles = Default, class Cut = Default, class Merge = Default, class Removal = Default,
+          class Fallback = Default>
+using Cut_and_merge_pipeline =
+    Pipeline<typename Default::Get<Particles, Feature_curve_particle_stage>::type,
+             typename Default::Get<Cut, Mesh_cut_stage>::type, typename Default::Get<Merge, Motorcycle_graph_merge_stage>::type,
+             typename Default::Get<Removal, Flat_path_removal_stage>::type,
+             typename Default::Get<Fallback, Fallback_stage<Path_flipping_pipeline<>>>::type>;
+
+//! `enum` with the options `o`; the fallback is `pf` with `o.fallback`, α, ε and η from `o`.
+inline Cut_and_merge_pipeline<> make_cut_and_merge_pipeline(const Cut_and_merge_options& o) {
+  Cut_and_merge_pipeline<> p;
+  p.cost = {o.alpha, o.epsilon};
+  p.stage<0>().options = {o.feature_curve_angle, o.min_feature_length, o.ev_clearance};
+  p.stage<1>().options = {o.chi, o.count_start_position, o.energy};
+  p.stage<2>().options = {o.max_graphs, o.time_limit_s, o.threads, o.max_iterations, o.rule};
+  p.stage<3>().options.eta = o.eta;
+  Path_flipping_partition_options fallback = o.fallback;
+  fallback.alpha = o.alpha, fallback.epsilon = o.epsilon, fallback.eta = o.eta;
+  p.stage<4>().pipeline = make_path_flipping_pipeline(fallback);
+  p.enable<0>(o.feature_curves), p.enable<3>(o.flat_path_removal);
+  return p;
+}
+
 //! Runs `enum` on a validated quad mesh.
 //! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
 inline Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {}) {
-  using Clock = std::chrono::steady_clock;
-  auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
-  if (!(o.chi > 0)) throw Invalid_parameter("chi must be positive");
-  if (!(o.time_limit_s > 0)) throw Invalid_parameter("time_limit_s must be positive");
-  if (o.threads == 0) throw Invalid_parameter("threads must be at least 1");
-  const Quad_topology& t = m.topology;
-  const auto start = Clock::now();
+  Pipeline_state s = make_cut_and_merge_pipeline(o).run(m);
+  Cut_and_merge_state& c = s.cut_and_merge;
   Cut_and_merge_partition r;
-  r.theta = dihedral_angles(m);
-  const Path_cost_parameters cost{o.alpha, o.epsilon};
-  internal::require_no_structured_torus(t);
-
-  // 1. Feature-curve particles (4.3.3).
-  if (o.feature_curves) {
-    Feature_particle_parameters fp;
-    fp.angle = o.feature_curve_angle;
-    fp.min_length = o.min_feature_length;
-    fp.ev_clearance = o.ev_clearance;
-    r.feature_particles = place_feature_curve_particles(t, r.theta, fp);
+  for (std::size_t k = 0; k < c.cut.sub_meshes.size(); ++k) {
+    const Cut_sub_mesh& x = c.cut.sub_meshes[k];
+    r.sub_meshes.push_back({static_cast<index_t>(x.face_to_parent.size()), static_cast<index_t>(x.vertices.size()),
+                            x.depth, x.quasi_complexity, c.sub_mesh_particles[k], c.sub_mesh_junctions[k], x.stop, x.note});
   }
-  const Particle_set particles = make_particle_set(m, r.feature_particles.seeds);
-  r.junctions_before = static_cast<index_t>(
-      compute_sub_mesh_base_complex(m, {}, 0, particles.seeds, particles.stop_vertex).junctions.size());
-
-  // 2. Mesh cut (4.3.2).
-  auto t0 = Clock::now();
-  Recursive_cut_options co;
-  co.chi = o.chi;
-  co.count_start_position = o.count_start_position;
-  co.energy = o.energy;
-  co.complexity = Sub_mesh_complexity::restricted;
-  co.feature_particles = r.feature_particles.seeds;
-  Recursive_cut_result cut = cut_mesh_recursively(m, co);
-  r.cuts = cut.cuts;
-  const index_t parts = static_cast<index_t>(cut.sub_meshes.size());
-  for (index_t k = 0; k < parts; ++k) {
-    const Cut_sub_mesh& s = cut.sub_meshes[k];
-    Cut_and_merge_sub_mesh rec;
-    rec.faces = static_cast<index_t>(s.face_to_parent.size());
-    rec.vertices = static_cast<index_t>(s.vertices.size());
-    rec.depth = s.depth;
-    rec.quasi_complexity = s.quasi_complexity;
-    rec.stop = s.stop;
-    rec.note = s.note;
-    const std::vector<index_t> seeds = seeds_in_part(t, particles, cut.vertex_sub_mesh, k);
-    rec.particles = static_cast<index_t>(seeds.size());
-    rec.junctions = static_cast<index_t>(
-        compute_sub_mesh_base_complex(m, cut.vertex_sub_mesh, k, seeds, particles.stop_vertex).junctions.size());
-    r.junctions_after += rec.junctions;
-    r.sub_meshes.push_back(std::move(rec));
-  }
-  r.t_cut_ms = ms(t0);
-
-  // 3. PMG and CMG (4.3.2).
-  auto t1 = Clock::now();
-  Merge_options mo;
-  mo.enumeration.rule = o.rule;
-  mo.enumeration.cost = cost;
-  mo.enumeration.threads = o.threads;
-  mo.enumeration.max_graphs = o.max_graphs;
-  const double left = o.time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
-  mo.enumeration.time_limit_s = left > 0 ? left : 1e-9;
-  mo.max_iterations = o.max_iterations;
-  r.merge = merge_motorcycle_graphs(m, r.theta, particles, cut.vertex_sub_mesh, parts, mo);
-  r.t_enum_ms = ms(t1);
-
-  if (r.merge.converged()) {
-    r.converged = true;
-    r.graph = r.merge.graph;
-    r.enumeration_cost = global_path_cost(r.graph, t, r.theta, cost);
-    // 4. Flat-boundary removal (4.2.3).
-    if (o.flat_path_removal) {
-      auto t2 = Clock::now();
-      Flat_path_removal_options fo;
-      fo.cost = cost;
-      fo.eta = o.eta;
-      Flat_path_removal_result fr = remove_flat_paths(m, r.theta, Constant_speed{}, r.graph, fo);
-      r.graph = std::move(fr.graph);
-      r.removed_paths = fr.removed;
-      r.t_flat_ms = ms(t2);
-    }
-    r.layout = compute_patch_layout(m, r.graph);
-    if (!r.layout.checks.all()) {  // not reached: removal keeps the layout valid
-      r.graph = r.merge.graph;
-      r.removed_paths = 0;
-      r.layout = compute_patch_layout(m, r.graph);
-    }
-  } else {
-    auto t3 = Clock::now();
-    r.fallback = "pf";
-    r.reason = std::string(merge_status_name(r.merge.status)) + ": " + r.merge.message;
-    Path_flipping_partition_options po = o.fallback;
-    po.alpha = o.alpha;
-    po.epsilon = o.epsilon;
-    po.eta = o.eta;
-    Path_flipping_partition pf = partition_path_flipping(m, po);
-    r.graph = std::move(pf.graph);
-    r.layout = std::move(pf.layout);
-    r.t_fallback_ms = ms(t3);
-  }
-  r.global_cost = global_path_cost(r.graph, t, r.theta, cost);
+  r.graph = std::move(s.graph), r.layout = std::move(s.layout);
+  r.global_cost = global_path_cost(r.graph, m.topology, s.theta, s.cost);
+  r.converged = c.converged, r.fallback = c.fallback, r.reason = c.reason, r.enumeration_cost = c.enumeration_cost;
+  r.removed_paths = c.converged ? s.removed_paths : 0;
+  r.junctions_before = c.junctions_before, r.junctions_after = c.junctions_after, r.cuts = std::move(c.cut.cuts);
+  r.merge = std::move(c.merge), r.feature_particles = std::move(c.feature_particles), r.theta = std::move(s.theta);
+  r.t_cut_ms = c.t_cut_ms, r.t_enum_ms = c.t_enum_ms, r.t_fallback_ms = c.t_fallback_ms;
+  for (const Stage_record& x : s.stages)
+    if (x.name == Flat_path_removal_stage::name) r.t_flat_ms = x.milliseconds;
   return r;
 }
 

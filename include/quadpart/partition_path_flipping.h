@@ -22,6 +22,10 @@
 #include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
+#include <quadpart/optimisation/trace_with_feature_curves.h>
+#include <quadpart/pipeline/path_flipping_stages.h>
+#include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/tracing_stages.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <chrono>
@@ -36,15 +40,16 @@ struct Path_flipping_partition_options {
   double feature_curve_angle = 23.0;   //!< ρ, degrees (4.2.2.3)
   std::size_t min_feature_length = 8;  //!< τ, edges (4.2.2.3)
   //! Tagging of thesis 4.2.2.3: "edges of H sharing a quad element with feature curve
-  //! edges can be tagged" (left out of H, so that no two curves run one quad apart);
-  //! true, the default, tags. 4.2.3 (discussion of Fig. 4.14) notes that the deviation
-  //! where a crease is spread over two parallel edge lines "can be eliminated by ... not
-  //! tagging the neighborhood of the feature curves": false does that, and such creases
-  //! end up on patch boundaries on both lines (drillhole: feature coverage 0.920 tagged,
-  //! 0.989 untagged, 43 → 62 patches against MCG's 46). Not the default: on some meshes
-  //! (neptune, olympic) an untagged curve closes a region that is no disk, and the
-  //! curve-by-curve fallback below then costs one tracing per curve.
-  bool tag_feature_neighbours = true;
+  //! edges can be tagged" (left out of H, so that no two curves run one quad apart):
+  //! true tags, the thesis' "can" kept as an option. False, the default, follows 4.2.3
+  //! (discussion of Fig. 4.14): the deviation where a crease is spread over two parallel
+  //! edge lines "can be eliminated by ... not tagging the neighborhood of the feature
+  //! curves", and such creases end up on patch boundaries on both lines (feature coverage
+  //! θ > 45°, tagged → untagged: drillhole 0.920 → 0.989 with 43 → 62 patches against
+  //! MCG's 46; chair 0.56 → 0.88, neptune 0.76 → 0.85; ≥ 0.95 on all five CAD meshes).
+  //! Untagged curves close off a non-disk region on a few meshes (olympic, neptune); the
+  //! tracing then drops the curves next to it (optimisation/trace_with_feature_curves.h).
+  bool tag_feature_neighbours = false;
   double alpha = 0.4;                  //!< α of F(W) (4.1)
   double epsilon = 57.3;               //!< ε of F(W), degrees (4.1)
   double gamma = 0.01;                 //!< γ of SC (4.2.2.1)
@@ -95,102 +100,41 @@ inline double feature_coverage(const Quad_topology& t, const std::vector<double>
   return total == 0 ? 1.0 : double(on) / double(total);
 }
 
+//! The stages of `pf` (thesis 4.2, DESIGN.md "pf stages"), each slot `Default` or a
+//! replacement model of `PipelineStage`.
+template <class FeatureCurves = Default, class Tracing = Default, class Flipping = Default, class Removal = Default>
+using Path_flipping_pipeline =
+    Pipeline<Reference_mcg_stage, typename Default::Get<FeatureCurves, Feature_curve_extraction_stage>::type,
+             typename Default::Get<Tracing, Speed_control_tracing_stage>::type,
+             typename Default::Get<Flipping, Path_flipping_stage>::type,
+             typename Default::Get<Removal, Flat_path_removal_stage>::type>;
+
+//! `pf` with the options `o`.
+inline Path_flipping_pipeline<> make_path_flipping_pipeline(const Path_flipping_partition_options& o) {
+  Path_flipping_pipeline<> p;
+  p.cost = {o.alpha, o.epsilon};
+  p.stage<1>().options = {o.feature_curve_angle, o.min_feature_length, o.tag_feature_neighbours, o.feature_curves,
+                          o.feature_edges};
+  p.stage<2>().options = {o.gamma, o.right_hand_rule, {}};
+  p.stage<3>().options = {o.search, o.seed, o.right_hand_rule};
+  p.stage<4>().options = {o.eta, o.right_hand_rule};
+  p.enable<0>(o.trace_reference), p.enable<3>(o.path_flipping), p.enable<4>(o.flat_path_removal);
+  return p;
+}
+
 //! Runs the `pf` pipeline on a validated quad mesh.
 //! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
 inline Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {}) {
-  using clock = std::chrono::steady_clock;
-  auto ms = [](clock::time_point a) { return std::chrono::duration<double, std::milli>(clock::now() - a).count(); };
-  const Quad_topology& t = m.topology;
+  Pipeline_state s = make_path_flipping_pipeline(o).run(m);
   Path_flipping_partition r;
-  r.theta = dihedral_angles(m);
-  const Path_cost_parameters cost{o.alpha, o.epsilon};
-  Speed_control speed(r.theta, o.gamma);
-
-  if (o.trace_reference) {
-    Motorcycle_graph mcg = trace_motorcycle_graph(m);
-    r.reference_cost = global_path_cost(mcg, t, r.theta, cost);
-    r.reference_paths = mcg.num_paths();
-    r.reference_patches = compute_patch_layout(m, mcg).num_patches();
-  }
-
-  auto stage = [&](const char* name, clock::time_point start) {
-    Pipeline_stage s;
-    s.name = name;
-    s.global_cost = global_path_cost(r.graph, t, r.theta, cost);
-    s.paths = r.graph.num_paths();
-    r.layout = compute_patch_layout(m, r.graph);
-    s.patches = r.layout.num_patches();
-    s.milliseconds = ms(start);
-    r.stages.push_back(s);
-  };
-
-  // Stage 1: feature curves + SC.
-  auto t0 = clock::now();
-  Tracing_options to;
-  to.right_hand_rule = o.right_hand_rule;
-  if (!o.feature_edges.empty()) r.feature_curves = feature_curves_from_edges(t, o.feature_edges);
-  if (o.feature_curves) {
-    std::vector<std::uint8_t> used(t.num_edges(), 0);
-    for (const Feature_curve& c : r.feature_curves)
-      for (index_t h : c.halfedges) used[t.edge(h)] = 1;
-    Feature_curve_parameters fp;
-    fp.angle = o.feature_curve_angle;
-    fp.min_length = o.min_feature_length;
-    fp.tag_neighbours = o.tag_feature_neighbours;
-    auto extracted = extract_feature_curves(t, r.theta, fp, used);
-    r.feature_curves.insert(r.feature_curves.end(), extracted.begin(), extracted.end());
-  }
-  integrate_feature_curves(t, r.feature_curves, to);
-  r.graph = trace_motorcycle_graph(m, to, speed);
-  if (!r.feature_curves.empty() && !compute_patch_layout(m, r.graph).checks.all()) {
-    // Some curve closes off a region that is no structured disk (e.g. a ring around a
-    // tube without extraordinary vertex). Keep the curves one by one, in extraction
-    // order, while the layout stays valid; the others are dropped.
-    std::vector<Feature_curve> kept;
-    for (const Feature_curve& c : r.feature_curves) {
-      kept.push_back(c);
-      Tracing_options trial;
-      trial.right_hand_rule = o.right_hand_rule;
-      integrate_feature_curves(t, kept, trial);
-      Motorcycle_graph g = trace_motorcycle_graph(m, trial, speed);
-      if (compute_patch_layout(m, g).checks.all()) r.graph = std::move(g);
-      else {
-        kept.pop_back();
-        ++r.feature_curves_dropped;
-      }
-    }
-    if (kept.empty()) {
-      Tracing_options plain;
-      plain.right_hand_rule = o.right_hand_rule;
-      r.graph = trace_motorcycle_graph(m, plain, speed);
-    }
-    r.feature_curves = std::move(kept);
-  }
-  stage("tracing", t0);
-
-  if (o.path_flipping) {
-    auto t1 = clock::now();
-    Path_flipping_options po;
-    po.cost = cost;
-    po.search = o.search;
-    po.seed = o.seed;
-    po.right_hand_rule = o.right_hand_rule;
-    Path_flipping_result pr = flip_paths(m, r.theta, speed, std::move(r.graph), po);
-    r.graph = std::move(pr.graph);
-    r.pf_operations = pr.operations;
-    stage("path_flipping", t1);
-  }
-  if (o.flat_path_removal) {
-    auto t2 = clock::now();
-    Flat_path_removal_options fo;
-    fo.cost = cost;
-    fo.eta = o.eta;
-    fo.right_hand_rule = o.right_hand_rule;
-    Flat_path_removal_result fr = remove_flat_paths(m, r.theta, speed, std::move(r.graph), fo);
-    r.graph = std::move(fr.graph);
-    r.removed_paths = fr.removed;
-    stage("flat_path_removal", t2);
-  }
+  r.graph = std::move(s.graph), r.layout = std::move(s.layout), r.theta = std::move(s.theta);
+  r.feature_curves = std::move(s.feature_curves), r.feature_curves_dropped = s.feature_curves_dropped;
+  if (s.reference_mcg)
+    r.reference_cost = s.reference_mcg->global_cost, r.reference_paths = s.reference_mcg->paths,
+    r.reference_patches = s.reference_mcg->patches;
+  for (const Stage_record& x : s.stages)
+    r.stages.push_back(Pipeline_stage{x.name, x.global_cost, x.paths, x.patches, x.milliseconds});
+  r.pf_operations = s.pf_operations, r.removed_paths = s.removed_paths;
   return r;
 }
 

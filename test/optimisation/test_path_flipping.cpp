@@ -169,7 +169,9 @@ BOOST_AUTO_TEST_CASE(feature_coverage_on_the_cad_meshes) {
     BOOST_TEST_CONTEXT(file) {
       Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(file));
       const Patch_layout mcg = compute_patch_layout(m, trace_motorcycle_graph(m));
-      Path_flipping_partition tagged = partition_path_flipping(m);
+      Path_flipping_partition_options ot;
+      ot.tag_feature_neighbours = true;
+      Path_flipping_partition tagged = partition_path_flipping(m, ot);
       Path_flipping_partition_options o;
       o.tag_feature_neighbours = false;
       Path_flipping_partition untagged = partition_path_flipping(m, o);

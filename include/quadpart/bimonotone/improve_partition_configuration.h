@@ -11,8 +11,9 @@
 //! partitions whose normals (traits `partition_normal`) differ by less than T_Γ0 are
 //! merged, in the order of their ids, until no pair merges, but only when no feature edge
 //! separates them and their union is a bi-monotone region (`Bimonotone_region_checker`)
-//! that is planar itself; otherwise the pair stays apart (the thesis does not say what
-//! happens to a union that is not bi-monotone: keeping both partitions keeps every check).
+//! that is planar itself and, by default, meets the shape control (see below); otherwise
+//! the pair stays apart (the thesis does not say what happens to a union that is not
+//! bi-monotone: keeping both partitions keeps every check).
 //!
 //! 3.6.3, partition growing: the unprocessed partition R of lowest energy (traits
 //! `partition_energy`; ties: smallest face) is grown. R's grid develops into Z² across the
@@ -36,7 +37,36 @@
 //! The energies of the new partitions are computed and the next R is the lowest again
 //! ("sort G by energy E").
 //!
+//! Shape control of a union (`Pci_merge_shape::shape_control`): 3.6.3 lists the constraints
+//! "the PCI process takes into account" (bi-monotonicity, mesh regularity, and shape control
+//! "as with the QRG process", where ζ ≤ P_β holds between successive poly-chords). A merged
+//! region is read as grown poly-chord by poly-chord: its rows, or its columns, taken in
+//! order, have successive lengths with ζ ≤ P_β (each pair read in one direction or the
+//! other, as `Pci_neighbour_split::shape_control`). With P_β = 0 a union must have equal
+//! rows or equal columns; the larger P_β, the more unions qualify and the fewer partitions
+//! remain (3.7: smaller P_β gives more quad-like partitions, "but their number increases").
+//!
+//! Absorption (`Pci_absorption::whole_neighbours`, after the growing): two neighbouring
+//! partitions are merged when no feature-curve (or screened) edge lies between them and
+//! their union is a bi-monotone region (`Bimonotone_region_checker`: one grid, no slit, no
+//! extraordinary vertex inside) that meets the shape control. Pairs are taken smallest
+//! first (by the smaller, then the larger face count, then ids), until no pair merges.
+//!
 //! Deviations and choices:
+//! - The shape control on the planar merge (default; a reading): 3.6.1 alone says two
+//!   planar neighbours "are merged". Without it (`Pci_merge_shape::bimonotone_only`, the
+//!   earlier behaviour) P_β barely changes the count on CAD-like meshes, whose partitions
+//!   are mostly bounded by feature curves and merged by the P_β-independent planar merge
+//!   (issue 7: fandisk_pmp 24/24/24/25 partitions at P_β = 0/0.2/0.4/0.6; with it and
+//!   the absorption 33/30/26/23).
+//! - Absorption (default; `Pci_absorption::off` is the thesis): 3.6.3 sets a grown
+//!   partition "processed" and never changes it again, so a neighbour grown later (or a
+//!   remnant a grown partition has shrunk to a few faces) cannot grow into it even when
+//!   the two would make one admissible partition; the thesis' Fig. 3.8 shows such
+//!   neighbours "disappear". Absorption completes that: it merges pairs whose union meets
+//!   the constraints 3.6.3 names for a grown partition (bi-monotone, no extraordinary
+//!   vertex and no feature-curve edge inside, shape control), so P_β decides how far it
+//!   goes. When it ends, no two neighbours with such a union remain.
 //! - By default (`Pci_neighbour_policy::keep_whole`) a poly-chord is added only when each
 //!   neighbour it takes faces from loses all of them or keeps one partition that needs no
 //!   split; otherwise the side is processed, as at a feature curve. The number of
@@ -104,6 +134,29 @@ enum class Pci_neighbour_policy {
   split
 };
 
+//! Whether a merge of two partitions in PCI (3.6.1 planar merge) needs the shape control.
+enum class Pci_merge_shape {
+  //! The union's rows or its columns, in order, have successive lengths with ζ ≤ P_β
+  //! (3.6.3: the PCI process takes shape control into account "as with the QRG process").
+  //! The default; a reading (3.6.1 itself names no shape condition).
+  shape_control,
+  //! A bi-monotone union suffices (3.6.1's words plus the bi-monotone check); P_β plays
+  //! no part in the planar merge.
+  bimonotone_only
+};
+
+//! Whether whole neighbouring partitions are merged after the growing of 3.6.3.
+enum class Pci_absorption {
+  //! The thesis: a processed partition never changes again, so it keeps a neighbour beside
+  //! it even when the two would make one admissible partition.
+  off,
+  //! After the growing, two neighbours with no feature-curve edge between them merge when
+  //! their union is bi-monotone (one grid, no slit, no extraordinary vertex inside) and
+  //! meets the shape control ζ ≤ P_β (as `Pci_merge_shape::shape_control`); smallest pairs
+  //! first. Thesis Fig. 3.8: grown-over neighbours "disappear". The default; a deviation.
+  whole_neighbours
+};
+
 //! Parameters of PCI (DESIGN.md keys `shape` = P_β, `planarity` = T_Γ0).
 struct Partition_configuration_options {
   double shape = 0.2;        //!< P_β ≥ 0 (3.5, 3.6.3; ζ ≤ P_β)
@@ -112,6 +165,8 @@ struct Partition_configuration_options {
   bool grow = true;          //!< 3.6.3 partition growing (off: only 3.6.1)
   Pci_neighbour_policy neighbour_policy = Pci_neighbour_policy::keep_whole;
   Pci_neighbour_split neighbour_split = Pci_neighbour_split::shape_control;
+  Pci_merge_shape planar_merge_shape = Pci_merge_shape::shape_control;  //!< 3.6.1 merge condition
+  Pci_absorption absorption = Pci_absorption::whole_neighbours;         //!< after 3.6.3 (needs `grow`)
 };
 
 namespace internal {
@@ -124,11 +179,14 @@ public:
       : t_(m.topology), in_(in), F_(nonflatness), n_(normals), o_(o), traits_(traits), checker_(m.topology),
         grid_(m.topology) {}
 
-  //! Runs 3.6.1 and 3.6.3; returns a partition label per face.
+  //! Runs 3.6.1 and 3.6.3 (with the absorption); returns a partition label per face.
   std::vector<index_t> run() {
     load();
     if (o_.merge_planar) merge_planar();
-    if (o_.grow) grow_all();
+    if (o_.grow) {
+      grow_all();
+      if (o_.absorption == Pci_absorption::whole_neighbours) absorb();
+    }
     return part_;
   }
 
@@ -246,7 +304,9 @@ private:
         }
         std::vector<index_t> u = parts_[a].faces;
         u.insert(u.end(), parts_[b].faces.begin(), parts_[b].faces.end());
-        if (checker_.check(u) != Bimonotone_region_defect::none || !traits_.is_planar(n_, u, o_.planarity)) {
+        if (checker_.check(u) != Bimonotone_region_defect::none ||
+            (o_.planar_merge_shape == Pci_merge_shape::shape_control && !union_shape_ok(u)) ||
+            !traits_.is_planar(n_, u, o_.planarity)) {
           tried.insert(ab);
           continue;
         }
@@ -500,6 +560,69 @@ private:
         best_len = d0 - c0 + 1;
         out.assign(low_.rbegin(), low_.rend());
         out.insert(out.end(), run_.begin(), run_.end());
+      }
+    }
+  }
+
+  //! The shape control of a union just checked (bi-monotone) by `checker_`: its rows, or
+  //! its columns, in order, satisfy ζ ≤ P_β between successive lengths (`lines_ok`).
+  bool union_shape_ok(const std::vector<index_t>& u) {
+    row_n_.assign(std::size_t(checker_.height()), 0);
+    col_n_.assign(std::size_t(checker_.width()), 0);
+    for (index_t f : u) {
+      ++row_n_[std::size_t(checker_.face_j(f))];
+      ++col_n_[std::size_t(checker_.face_i(f))];
+    }
+    return lines_ok(row_n_) || lines_ok(col_n_);
+  }
+
+  // --- absorption (after 3.6.3; `Pci_absorption::whole_neighbours`) ----------------------
+  void absorb() {
+    // The edges between two partitions: merges only remove such edges, never add any.
+    std::vector<index_t> seams;
+    for (index_t e = 0; e < t_.num_edges(); ++e) {
+      if (t_.is_boundary_edge(e)) continue;
+      const index_t h = t_.edge_halfedge(e);
+      if (part_[t_.face(h)] != part_[t_.face(t_.twin(h))]) seams.push_back(e);
+    }
+    std::set<std::pair<index_t, index_t>> tried;  // ids are never reused
+    std::vector<std::pair<index_t, index_t>> pairs, separated;
+    for (bool changed = true; changed;) {
+      changed = false;
+      pairs.clear();
+      separated.clear();
+      std::size_t kept = 0;
+      for (index_t e : seams) {
+        const index_t h = t_.edge_halfedge(e);
+        index_t a = part_[t_.face(h)], b = part_[t_.face(t_.twin(h))];
+        if (a == b) continue;
+        seams[kept++] = e;
+        if (a > b) std::swap(a, b);
+        (in_.edge_is_feature[e] ? separated : pairs).emplace_back(a, b);
+      }
+      seams.resize(kept);
+      std::sort(separated.begin(), separated.end());
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      // Smallest pairs first: remnants go before large partitions meet.
+      auto key = [&](const std::pair<index_t, index_t>& p) {
+        const std::size_t x = parts_[p.first].faces.size(), y = parts_[p.second].faces.size();
+        return std::make_pair(std::min(x, y), std::max(x, y));
+      };
+      std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& x, const auto& y) { return key(x) < key(y); });
+      for (const auto& ab : pairs) {
+        const index_t a = ab.first, b = ab.second;
+        if (!parts_[a].alive || !parts_[b].alive || tried.count(ab)) continue;
+        tried.insert(ab);
+        if (std::binary_search(separated.begin(), separated.end(), ab)) continue;  // a feature edge between
+        std::vector<index_t> u = parts_[a].faces;
+        u.insert(u.end(), parts_[b].faces.begin(), parts_[b].faces.end());
+        if (checker_.check(u) != Bimonotone_region_defect::none || !union_shape_ok(u)) continue;
+        adopt_development(u);
+        parts_[a].alive = parts_[b].alive = false;
+        const index_t c = new_part(std::move(u));
+        parts_[c].processed = true;
+        changed = true;
       }
     }
   }

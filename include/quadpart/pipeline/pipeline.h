@@ -1,0 +1,228 @@
+//! \file pipeline.h
+//! A pipeline whose stages are template parameters (concept `PipelineStage`,
+//! doc/concepts/PipelineStage.md). The three pipelines of the thesis are short lists
+//! of stages over it (partition_path_flipping.h, partition_cut_and_merge.h,
+//! partition_bimonotone.h); a user composes others the same way:
+//!
+//! \code
+//!   quadpart::Pipeline<quadpart::Speed_control_tracing_stage, quadpart::Flat_path_removal_stage,
+//!                      quadpart::Path_flipping_stage, quadpart::Patch_fitting_stage> p;
+//!   p.set("eta", 0.3);              // reaches Flat_path_removal_stage, the key's owner
+//!   quadpart::Pipeline_state s = p.run(mesh);
+//! \endcode
+//!
+//! Parameters: the keys of DESIGN.md's table (parameter_table.h), validated there, go to
+//! every stage that lists the key in `keys()`; `alpha` and `epsilon` (F(W), 4.1) belong
+//! to the pipeline itself, since every stage that measures G_W uses them. A key no stage
+//! of this pipeline owns is an `Invalid_parameter` naming the key and the stages, never
+//! ignored. Options outside the table are reached at compile time through `stage<S>()`.
+#ifndef QUADPART_PIPELINE_PIPELINE_H
+#define QUADPART_PIPELINE_PIPELINE_H
+
+#include <quadpart/exceptions.h>
+#include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/parameter_table.h>
+#include <quadpart/pipeline/pipeline_state.h>
+
+#include <CGAL/Default.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace quadpart {
+
+//! `CGAL::Default`, resolved by `Default::Get<Stage, Default_stage>` as in CGAL's
+//! Heat_method_3, for the stage slots of the thesis pipelines.
+using CGAL::Default;
+
+//! Visitor of a pipeline run (the default does nothing): `stage_started` may return
+//! false to stop before the stage (`Pipeline_state::stopped_before` names it).
+struct Pipeline_visitor {
+  bool stage_started(const char* /*name*/, const Pipeline_state& /*state*/) { return true; }
+  void stage_finished(const Stage_record& /*record*/, const Pipeline_state& /*state*/) {}
+};
+
+namespace internal {
+template <typename S, typename = void>
+struct is_pipeline_stage : std::false_type {};
+template <typename S>
+struct is_pipeline_stage<
+    S, std::void_t<decltype(static_cast<const char*>(S::name)),
+                   decltype(std::vector<std::string>(S::keys())),
+                   decltype(std::declval<S&>().set(std::declval<const std::string&>(),
+                                                   std::declval<const Parameter_values&>())),
+                   decltype(std::declval<const S&>().check()),
+                   decltype(bool(std::declval<const S&>().applies(std::declval<const Pipeline_state&>()))),
+                   decltype(std::declval<const S&>().run(std::declval<Pipeline_state&>(),
+                                                         std::declval<Stage_record&>()))>>
+    : std::is_copy_constructible<S> {};
+
+template <typename T, typename... Ts>
+constexpr std::size_t index_of() {
+  constexpr bool same[] = {std::is_same<T, Ts>::value..., false};
+  std::size_t i = 0, hits = 0, at = sizeof...(Ts);
+  for (; i < sizeof...(Ts); ++i)
+    if (same[i]) ++hits, at = i;
+  return hits == 1 ? at : sizeof...(Ts);
+}
+
+//! Parses a validated value of the parameter table.
+inline double parameter_real(const Parameter_values& v, const std::string& key) { return v.get_real(key, ""); }
+inline long long parameter_integer(const Parameter_values& v, const std::string& key) { return v.get_integer(key, ""); }
+} // namespace internal
+
+//! True when `S` models `PipelineStage` (doc/concepts/PipelineStage.md).
+template <typename S>
+constexpr bool is_pipeline_stage() { return internal::is_pipeline_stage<S>::value; }
+
+//! A pipeline of stages run in order on one `Pipeline_state`.
+template <typename... Stages>
+class Pipeline {
+  static_assert(sizeof...(Stages) > 0, "a pipeline needs at least one stage");
+  static_assert((is_pipeline_stage<Stages>() && ...), "every stage must model PipelineStage");
+
+public:
+  static constexpr std::size_t size = sizeof...(Stages);
+
+  Pipeline() { enabled_.fill(true); }
+  explicit Pipeline(Stages... stages) : stages_(std::move(stages)...) { enabled_.fill(true); }
+
+  //! The I-th stage (compile-time access to its `options`).
+  template <std::size_t I> auto& stage() { return std::get<I>(stages_); }
+  template <std::size_t I> const auto& stage() const { return std::get<I>(stages_); }
+  //! The stage of type S (S must occur once).
+  template <typename S> S& stage() { return std::get<index<S>()>(stages_); }
+  template <typename S> const S& stage() const { return std::get<index<S>()>(stages_); }
+  //! Switches a stage off or on; a switched-off stage is skipped and listed nowhere.
+  template <std::size_t I> void enable(bool on) { enabled_[I] = on; }
+  template <typename S> void enable(bool on) { enabled_[index<S>()] = on; }
+
+  //! α and ε of F(W) for every stage (4.1).
+  Path_cost_parameters cost;
+
+  //! Sets a key of DESIGN.md's parameter table for the stages that own it.
+  //! \throws Invalid_parameter for an unknown key, a bad value, or a key no stage uses
+  void set(const std::string& key, const std::string& value) {
+    Parameter_values v;
+    v.set(key, value);  // validates against parameter_table()
+    bool used = false;
+    if (key == "alpha") cost.alpha = v.get_real(key, ""), used = true;
+    if (key == "epsilon") cost.epsilon = v.get_real(key, ""), used = true;
+    std::apply([&](auto&... s) { ((used = offer(s, key, v) || used), ...); }, stages_);
+    if (!used) {
+      std::string names;
+      std::apply([&](const auto&... s) { ((names += (names.empty() ? "" : ", ") + std::string(s.name)), ...); },
+                 stages_);
+      throw Invalid_parameter("parameter '" + key + "' is read by none of this pipeline's stages (" + names + ")");
+    }
+  }
+  void set(const std::string& key, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    set(key, std::string(buffer));
+  }
+  void set(const std::string& key, const char* value) { set(key, std::string(value)); }
+  void set(const std::string& key, int value) { set(key, std::to_string(value)); }
+
+  //! Every key some stage (or the pipeline) reads.
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k = {"alpha", "epsilon"};
+    std::apply([&](const auto&... s) { ((append(k, s.keys())), ...); }, stages_);
+    return k;
+  }
+
+  //! Runs the stages in order on `m` (a validated quad mesh, `make_quad_mesh`).
+  //! \throws Invalid_parameter from a stage's `check()` before anything runs; what the stages throw
+  template <typename Visitor = Pipeline_visitor>
+  Pipeline_state run(const Quad_mesh& m, Visitor&& visitor = Visitor()) const {
+    std::apply([](const auto&... s) { (s.check(), ...); }, stages_);
+    Pipeline_state state;
+    state.mesh = &m;
+    state.start = std::chrono::steady_clock::now();
+    state.cost = cost;
+    state.theta = dihedral_angles(m);
+    run_from<0>(state, visitor);
+    return state;
+  }
+
+private:
+  template <typename S>
+  static constexpr std::size_t index() {
+    constexpr std::size_t i = internal::index_of<S, Stages...>();
+    static_assert(i < sizeof...(Stages), "the stage type must occur exactly once in the pipeline");
+    return i;
+  }
+  template <typename S>
+  static bool offer(S& s, const std::string& key, const Parameter_values& v) {
+    for (const std::string& k : S::keys())
+      if (k == key) {
+        s.set(key, v);
+        return true;
+      }
+    return false;
+  }
+  static void append(std::vector<std::string>& out, const std::vector<std::string>& more) {
+    for (const std::string& k : more)
+      if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  }
+  template <std::size_t I, typename Visitor>
+  void run_from(Pipeline_state& state, Visitor& visitor) const {
+    if constexpr (I < sizeof...(Stages)) {
+      const auto& s = std::get<I>(stages_);
+      if (enabled_[I] && s.applies(state)) {
+        if (!visitor.stage_started(s.name, state)) {
+          state.stopped_before = s.name;
+          return;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        Stage_record record;
+        s.run(state, record);
+        record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (!record.name.empty()) state.stages.push_back(record);
+        visitor.stage_finished(record, state);
+      }
+      run_from<I + 1>(state, visitor);
+    }
+  }
+
+  std::tuple<Stages...> stages_;
+  std::array<bool, sizeof...(Stages)> enabled_{};
+};
+
+//! Copies the patch id of every face (bi-monotone pipelines: the partition id) of a run
+//! on `im.mesh` into `face_patch_map` (key: the FaceGraph's `face_descriptor`) of the
+//! FaceGraph `im` was made from (`make_quad_mesh(g)`). Returns the number of patches.
+template <typename FaceGraph, typename FacePatchMap>
+std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipeline_state& s, FacePatchMap face_patch_map) {
+  using Id = typename boost::property_traits<FacePatchMap>::value_type;
+  const bool bimonotone = s.bimonotone.has_layout;
+  const std::vector<index_t>& id = bimonotone ? s.bimonotone.layout.face_partition : s.layout.face_patch;
+  if (id.size() != im.faces.size())
+    throw Invalid_parameter("put_face_patches: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
+  for (std::size_t f = 0; f < id.size(); ++f) put(face_patch_map, im.faces[f], static_cast<Id>(id[f]));
+  return bimonotone ? s.bimonotone.layout.num_partitions() : s.layout.num_patches();
+}
+
+//! Writes whether every edge of `g` is a patch (partition) boundary or a mesh-boundary
+//! edge into `edge_map` (key: `edge_descriptor`, value convertible from bool).
+template <typename FaceGraph, typename EdgeIsPatchBoundaryMap>
+void put_patch_boundaries(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, const Pipeline_state& s,
+                          EdgeIsPatchBoundaryMap edge_map) {
+  const std::vector<std::uint8_t>& b =
+      s.bimonotone.has_layout ? s.bimonotone.layout.edge_is_partition_boundary : s.layout.edge_is_patch_boundary;
+  if (b.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
+    throw Invalid_parameter("put_patch_boundaries: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
+  for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e) put(edge_map, im.edge(e, g), b[e] != 0);
+}
+
+} // namespace quadpart
+
+#endif

@@ -1,0 +1,114 @@
+// Archetype test of PipelineStage (doc/concepts/PipelineStage.md): a stage with exactly
+// the documented expressions, no default constructor and no assignment, runs inside a
+// Pipeline between shipped stages.
+#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/pipeline/path_flipping_stages.h>
+#include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/tracing_stages.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace quadpart;
+
+struct Archetype_log {
+  int runs = 0;
+  long long seed = -1;
+  std::size_t paths_seen = 0;
+};
+
+class Stage_archetype {
+public:
+  static constexpr const char* name = "archetype";
+  Stage_archetype(Archetype_log* log, bool applies) : log_(log), applies_(applies) {}
+  Stage_archetype(const Stage_archetype&) = default;
+  Stage_archetype& operator=(const Stage_archetype&) = delete;
+  static std::vector<std::string> keys() { return {"seed"}; }
+  void set(const std::string& key, const Parameter_values& v) { seed_ = v.get_integer(key, ""); }
+  void check() const {
+    if (seed_ == 13) throw Invalid_parameter("archetype: seed 13");
+  }
+  bool applies(const Pipeline_state&) const { return applies_; }
+  void run(Pipeline_state& s, Stage_record& record) const {
+    ++log_->runs;
+    log_->seed = seed_;
+    log_->paths_seen = s.has_graph ? s.graph.num_paths() : 0;
+    record.name = name;
+    record.paths = log_->paths_seen;
+  }
+
+private:
+  Archetype_log* log_;
+  bool applies_;
+  long long seed_ = 0;
+};
+
+static_assert(is_pipeline_stage<Stage_archetype>(), "the archetype models PipelineStage");
+static_assert(!is_pipeline_stage<int>(), "an int is no stage");
+
+struct Stopping_visitor {
+  std::vector<std::string> started, finished;
+  bool stage_started(const char* n, const Pipeline_state&) {
+    started.push_back(n);
+    return std::string(n) != Flat_path_removal_stage::name;
+  }
+  void stage_finished(const Stage_record& r, const Pipeline_state&) { finished.push_back(r.name); }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(concepts)
+
+BOOST_AUTO_TEST_CASE(pipeline_stage_archetype) {
+  const Quad_mesh m = make_quad_mesh(make_l_shape(1));
+  Archetype_log log;
+  using P = Pipeline<Eppstein_tracing_stage, Stage_archetype, Flat_path_removal_stage>;
+  P p(Eppstein_tracing_stage{}, Stage_archetype(&log, true), Flat_path_removal_stage{});
+  p.set("seed", 7);   // owned by the archetype only
+  p.set("eta", 0.5);  // owned by the flat-path removal
+  BOOST_TEST(p.stage<Flat_path_removal_stage>().options.eta == 0.5);
+  BOOST_CHECK_THROW(p.set("chi", 10), Invalid_parameter);        // a table key no stage reads
+  BOOST_CHECK_THROW(p.set("no_such_key", 1), Invalid_parameter); // not in the table
+  BOOST_CHECK_THROW(p.set("seed", -1), Invalid_parameter);       // outside the key's range
+
+  const Pipeline_state s = p.run(m);
+  BOOST_TEST(log.runs == 1);
+  BOOST_TEST(log.seed == 7);
+  BOOST_TEST(log.paths_seen == s.stages[0].paths);  // it saw the tracing stage's graph
+  BOOST_TEST(log.paths_seen > 0u);
+  BOOST_REQUIRE(s.stages.size() == 3u);
+  BOOST_TEST(s.stages[1].name == "archetype");
+  BOOST_TEST(s.stages[2].name == "flat_path_removal");
+
+  // check() runs on every stage before any stage runs.
+  p.set("seed", 13);
+  log = {};
+  BOOST_CHECK_THROW(p.run(m), Invalid_parameter);
+  BOOST_TEST(log.runs == 0);
+  p.set("seed", 7);
+
+  // A switched-off stage and one whose `applies` is false are skipped and not listed.
+  p.enable<Stage_archetype>(false);
+  log = {};
+  BOOST_TEST(p.run(m).stages.size() == 2u);
+  BOOST_TEST(log.runs == 0);
+  P q(Eppstein_tracing_stage{}, Stage_archetype(&log, false), Flat_path_removal_stage{});
+  BOOST_TEST(q.run(m).stages.size() == 2u);
+  BOOST_TEST(log.runs == 0);
+
+  // A visitor stops before the flat-path removal.
+  p.enable<Stage_archetype>(true);
+  Stopping_visitor v;
+  const Pipeline_state t = p.run(m, v);
+  BOOST_TEST(t.stopped_before == "flat_path_removal");
+  BOOST_TEST(t.stages.size() == 2u);
+  BOOST_TEST(v.finished.size() == 2u);
+  BOOST_TEST(v.started.size() == 3u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
