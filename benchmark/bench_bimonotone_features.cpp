@@ -4,6 +4,7 @@
 // timed alone (best of --repeat runs), with ms per 10^4 faces for the three stages.
 //
 //   bench_bimonotone_features [--repeat N] [--data DIR]
+#include "bench_arguments.h"
 #include "bench_common.h"
 
 #include <quadpart/bimonotone/detect_feature_curves.h>
@@ -24,12 +25,9 @@
 using namespace quadpart;
 
 int main(int argc, char** argv) {
-  int repeat = 5;
-  std::string data = QUADPART_DATA_DIR;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
-  }
+  const Bench_arguments args(argc, argv, {"--repeat", "--data"});
+  const int repeat = static_cast<int>(args.integer("--repeat", 5, 1));
+  const std::string data = args.text("--data", QUADPART_DATA_DIR);
   std::printf("%-16s %7s %7s %7s %6s %9s %10s %9s %9s %14s\n", "mesh", "faces", "patches", "regions", "curves",
               "inputs_ms", "regions_ms", "curves_ms", "screen_ms", "ms/1e4 faces");
   for (const char* file : {"fandisk_pmp.off", "drillhole.off", "bolt.obj", "neptune.obj"}) {

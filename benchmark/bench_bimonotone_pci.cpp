@@ -4,6 +4,7 @@
 // fandisk).
 //
 //   bench_bimonotone_pci [--data DIR]
+#include "bench_arguments.h"
 #include <quadpart/bimonotone/improve_partition_configuration.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
@@ -18,9 +19,8 @@
 using namespace quadpart;
 
 int main(int argc, char** argv) {
-  std::string data = QUADPART_DATA_DIR;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--data") == 0) data = argv[i + 1];
+  const Bench_arguments args(argc, argv, {"--data"});
+  const std::string data = args.text("--data", QUADPART_DATA_DIR);
   std::printf("%-16s %8s %8s %8s %10s %12s\n", "mesh", "faces", "before", "after", "PCI ms", "ms/1e4 faces");
   for (const char* file : {"fandisk_pmp.off", "drillhole.off", "bolt.obj", "neptune.obj"}) {
     const Quad_mesh m = make_quad_mesh(read_polygon_soup(data + "/" + file));

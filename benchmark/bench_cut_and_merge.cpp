@@ -4,6 +4,7 @@
 // deterministic; the cut of neptune alone takes tens of seconds).
 //
 //   bench_cut_and_merge [--chi X] [MESH...]      (default: chi 20 and 40 on the CAD meshes, neptune at 20)
+#include "bench_arguments.h"
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/partition_cut_and_merge.h>
@@ -46,12 +47,9 @@ void row(const std::string& file, double chi) {
 } // namespace
 
 int main(int argc, char** argv) {
-  std::vector<double> chis;
-  std::vector<std::string> files;
-  for (int a = 1; a < argc; ++a) {
-    if (!std::strcmp(argv[a], "--chi") && a + 1 < argc) chis.push_back(std::stod(argv[++a]));
-    else files.push_back(argv[a]);
-  }
+  const Bench_arguments args(argc, argv, {"--chi"}, "MESH");
+  const std::vector<double> chis = args.reals("--chi");
+  const std::vector<std::string> files = args.positional();
   if (files.empty()) {
     for (const char* f : {"fandisk_pmp.off", "fandisk_qex.obj", "drillhole.off", "joint.obj", "bolt.obj", "chair.obj",
                           "lamp.obj"})

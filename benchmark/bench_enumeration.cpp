@@ -4,6 +4,7 @@
 // branch-and-bound, and the speed-up on 2 threads.
 //
 //   bench_enumeration [--threads N]
+#include "bench_arguments.h"
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/make_quad_meshes.h>
@@ -50,9 +51,8 @@ void row(const char* name, const Quad_mesh& m, Enumeration_rule rule, unsigned t
 } // namespace
 
 int main(int argc, char** argv) {
-  unsigned threads = 2;
-  for (int a = 1; a + 1 < argc; ++a)
-    if (!std::strcmp(argv[a], "--threads")) threads = static_cast<unsigned>(std::stoul(argv[a + 1]));
+  const Bench_arguments args(argc, argv, {"--threads"});
+  const unsigned threads = static_cast<unsigned>(args.integer("--threads", 2, 1));
   std::printf("hardware threads: %u\n", std::thread::hardware_concurrency());
   // Two unit boxes: 4096 valid vectors each, 4096^2 = 16.8 million for the pair.
   const Quad_mesh two_boxes = make_quad_mesh(perturbed(make_two_boxes(1), 1));

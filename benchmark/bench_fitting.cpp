@@ -8,6 +8,7 @@
 // layout fit with shared boundaries (approximate, G0) against the unshared one.
 //
 //   bench_fitting [--repeat N]
+#include "bench_arguments.h"
 #include <quadpart/fitting/approximate_patch.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
@@ -65,9 +66,8 @@ volatile double sink = 0;
 } // namespace
 
 int main(int argc, char** argv) {
-  int repeat = 5;
-  for (int i = 1; i + 1 < argc; ++i)
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[++i]));
+  const Bench_arguments args(argc, argv, {"--repeat"});
+  const int repeat = static_cast<int>(args.integer("--repeat", 5, 1));
   std::printf("%-10s %10s %14s %14s %14s\n", "patch", "points", "interp_pt/s", "approx_pt/s", "approx+s_pt/s");
   for (int size : {4, 8, 16, 32, 64, 128, 256, 512, 1024}) {
     Point_grid g = wavy_patch(size, size);

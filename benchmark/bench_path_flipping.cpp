@@ -4,6 +4,7 @@
 // in the same process (bench_common.h's best-of-N), which factors out machine load.
 //
 //   bench_path_flipping [--data DIR] [--repeat N]
+#include "bench_arguments.h"
 #include "bench_common.h"
 
 #include <quadpart/io/read_polygon_soup.h>
@@ -34,12 +35,9 @@ void row(const std::string& name, const Polygon_soup& soup, int repeat) {
 }
 
 int main(int argc, char** argv) {
-  std::string data = QUADPART_DATA_DIR;
-  int repeat = 3;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--data")) data = argv[++i];
-    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[++i]);
-  }
+  const Bench_arguments args(argc, argv, {"--data", "--repeat"});
+  const std::string data = args.text("--data", QUADPART_DATA_DIR);
+  const int repeat = static_cast<int>(args.integer("--repeat", 3, 1));
   std::printf("%-18s %8s %9s %8s %8s %7s  stages (ms, ratio to mcg)\n", "mesh", "faces", "total_ms", "ms/1e4f",
               "mcg_ms", "pf/mcg");
   for (const char* f : {"fandisk_pmp.off", "fandisk_qex.obj", "drillhole.off", "bolt.obj", "joint.obj", "chair.obj",

@@ -3,6 +3,7 @@
 // and times as ratios against reading the file in the same process.
 //
 //   bench_structure [--repeat N] [--data DIR]
+#include "bench_arguments.h"
 #include "bench_common.h"
 
 #include <quadpart/io/read_polygon_soup.h>
@@ -38,12 +39,9 @@ void row(const std::string& name, const Polygon_soup& soup, double read_ms, int 
 }
 
 int main(int argc, char** argv) {
-  int repeat = 3;
-  std::string data = QUADPART_DATA_DIR;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
-  }
+  const Bench_arguments args(argc, argv, {"--repeat", "--data"});
+  const int repeat = static_cast<int>(args.integer("--repeat", 3, 1));
+  const std::string data = args.text("--data", QUADPART_DATA_DIR);
   const char* files[] = {"fandisk_pmp.off", "fandisk_qex.obj", "drillhole.off", "bolt.obj", "joint.obj",
                          "botijo_miq.obj", "chair.obj", "lamp.obj", "bunny_qex.obj", "gargoyle_quadriflow.obj",
                          "halftunnel.off", "olympic.obj", "3holes.obj", "neptune.obj"};

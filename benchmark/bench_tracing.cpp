@@ -5,6 +5,7 @@
 // real meshes) in the same process.
 //
 //   bench_tracing [--repeat N] [--data DIR]
+#include "bench_arguments.h"
 #include "bench_common.h"
 
 #include <quadpart/geometry/dihedral_angles.h>
@@ -46,12 +47,9 @@ void row(const std::string& name, const Polygon_soup& soup, double read_ms, int 
 }
 
 int main(int argc, char** argv) {
-  int repeat = 3;
-  std::string data = QUADPART_DATA_DIR;
-  for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--data")) data = argv[++i];
-  }
+  const Bench_arguments args(argc, argv, {"--repeat", "--data"});
+  const int repeat = static_cast<int>(args.integer("--repeat", 3, 1));
+  const std::string data = args.text("--data", QUADPART_DATA_DIR);
   std::printf("%-22s %-4s %9s %7s %9s %9s %9s %9s %12s %12s %8s\n", "mesh", "pipe", "faces", "patches", "topo_ms",
               "trace_ms", "layout_ms", "whole_ms", "faces/s t+l", "faces/s all", "t+l/read");
   for (int k : {41, 130, 409}) row("box k=" + std::to_string(k), make_subdivided_box(k), 0, repeat);
