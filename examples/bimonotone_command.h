@@ -169,6 +169,9 @@ inline int run_bimonotone_command(const std::string& path, const quadpart::Param
   report["checks"] = {{"bimonotone", L.checks.bimonotone},
                       {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
                       {"no_feature_edge_inside", L.checks.no_feature_edge_inside}};
+  // Completion of the EMG the partitions start from (layout/complete_layout.h).
+  report["annuli_split"] = r.emg_layout.annuli_split;
+  report["completion"] = completion_json(r.emg_layout.completion);
   report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
   if (fit && !L.checks.all()) {
     report["fit"] = {{"method", "approximate"}, {"error", "the layout is not valid: no surface fitted"}};

@@ -5,6 +5,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/layout/patch_layout.h>
 #include <quadpart/mesh/quad_mesh_report.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/io/write_polygon_soup.h>
@@ -31,6 +32,20 @@ inline void write_json(const std::string& path, const nlohmann::ordered_json& j)
 }
 
 //! report.json `input` (DESIGN.md), shared by every pipeline.
+//! report.json `completion`: the regions layout completion cut, by kind, and what it added.
+inline nlohmann::ordered_json completion_json(const quadpart::Layout_completion& c) {
+  return {{"regions_cut", c.regions_cut()},
+          {"annuli", c.annuli},
+          {"cylinders", c.cylinders},
+          {"multiply_connected", c.multiply_connected},
+          {"handles", c.handles},
+          {"closed", c.closed},
+          {"other", c.other},
+          {"failed", c.failed},
+          {"paths_added", c.paths_added},
+          {"edges_added", c.edges_added}};
+}
+
 inline nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input) {
   return {{"vertices", input.vertices},
           {"faces", input.faces},

@@ -16,6 +16,7 @@
 #include <quadpart/io/write_step.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>
+#include <quadpart/layout/complete_layout.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
@@ -56,6 +57,8 @@ inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
                                                 const std::string& pipeline, const quadpart::Parameter_values& params) {
   using namespace quadpart;
   Partition_result r;
+  // Every layout is completed (layout/complete_layout.h): regions that are no structured
+  // disk after the annulus split get extra fixed paths (report.json `completion`).
   if (pipeline == "mcg") {
     r.graph = trace_motorcycle_graph(m);
   } else if (pipeline == "emg") {
@@ -163,8 +166,11 @@ inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   } else {
     throw Not_available("pipeline " + pipeline + " is not available yet");
   }
-  if (!r.has_layout) r.layout = compute_patch_layout(m, r.graph);
   Path_cost_parameters cost{params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
+  if (!r.has_layout) {
+    r.layout = compute_patch_layout(m, r.graph);
+    complete_layout(m, r.graph, r.layout, theta, cost);
+  }
   r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
   r.stages.push_back({{"name", "tracing"},
                       {"global_cost", r.global_cost},
@@ -254,6 +260,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
                       {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
                       {"no_dangling_track", L.checks.no_dangling_track}};
   report["annuli_split"] = L.annuli_split;
+  report["completion"] = completion_json(L.completion);
   report["boundary_t_junctions"] = L.boundary_t_junctions;
   report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
   if (fit && !r.layout.checks.all()) {

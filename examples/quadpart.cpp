@@ -95,7 +95,7 @@ void print_report_text(const std::string& file, const Quad_mesh_report& r) {
   std::cout << "\n";
   if (r.degenerate_faces) std::cout << "  zero-area faces        " << r.degenerate_faces << "\n";
   if (r.isolated_vertices) std::cout << "  isolated vertices      " << r.isolated_vertices << "\n";
-  if (r.structured_tori) std::cout << "  structured tori        " << r.structured_tori << " (cannot be partitioned)\n";
+  if (r.structured_tori) std::cout << "  structured tori        " << r.structured_tori << " (completed by extra paths)\n";
   std::cout << "  valid input            " << (r.valid ? "yes" : "no: " + r.message) << "\n";
 }
 

@@ -49,7 +49,7 @@ else()
 endif()
 
 # Each top-level suite is its own CTest test.
-set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout fitting enumeration optimisation cut bimonotone concepts pipeline)
+set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout layout_completion fitting enumeration optimisation cut bimonotone concepts pipeline)
 foreach(suite IN LISTS QUADPART_TEST_SUITES)
   add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
 endforeach()

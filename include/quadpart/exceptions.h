@@ -17,7 +17,7 @@ public:
 
 //! The input cannot be partitioned: not a pure-quad, edge- and vertex-manifold,
 //! consistently oriented mesh with finite coordinates, an empty mesh, a missing or
-//! unreadable file, or a structured torus (DESIGN.md, "Exit 2 / Invalid_input").
+//! unreadable file. (A structured torus is a valid input: layout completion cuts it.)
 class Invalid_input : public Error {
 public:
   using Error::Error;

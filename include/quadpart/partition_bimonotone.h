@@ -119,8 +119,7 @@ Bimonotone_pipeline<Traits> make_bimonotone_pipeline(const Bimonotone_partition_
 
 //! Runs the bi-monotone pipeline on a validated quad mesh.
 //! \tparam Traits a model of `BimonotoneRegionTraits`
-//! \throws Invalid_input for a structured torus component (DESIGN.md), Invalid_parameter
-//!         for an option out of range (naming the key)
+//! \throws Invalid_parameter for an option out of range (naming the key)
 template <class Traits = Bimonotone_region_traits>
 Bimonotone_partitioning partition_bimonotone(const Quad_mesh& m, const Bimonotone_partition_options& o,
                                              const Traits& traits = Traits()) {

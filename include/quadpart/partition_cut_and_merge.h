@@ -134,7 +134,7 @@ inline Cut_and_merge_pipeline<> make_cut_and_merge_pipeline(const Cut_and_merge_
 }
 
 //! Runs `enum` on a validated quad mesh.
-//! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
+//! \throws Invalid_parameter for bad options.
 inline Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {}) {
   Pipeline_state s = make_cut_and_merge_pipeline(o).run(m);
   Cut_and_merge_state& c = s.cut_and_merge;

@@ -123,7 +123,7 @@ inline Path_flipping_pipeline<> make_path_flipping_pipeline(const Path_flipping_
 }
 
 //! Runs the `pf` pipeline on a validated quad mesh.
-//! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
+//! \throws Invalid_parameter for bad options.
 inline Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {}) {
   Pipeline_state s = make_path_flipping_pipeline(o).run(m);
   Path_flipping_partition r;

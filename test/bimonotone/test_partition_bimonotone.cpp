@@ -197,7 +197,10 @@ BOOST_AUTO_TEST_CASE(planar_flags_and_bad_options) {
   o = {};
   o.planarity = -0.5;
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);
-  BOOST_CHECK_THROW(partition_bimonotone(make_quad_mesh(make_structured_torus(8, 6)), {}), Invalid_input);
+  // A structured torus is a valid input: its EMG is completed into disks.
+  const Bimonotone_partitioning torus = partition_bimonotone(make_quad_mesh(make_structured_torus(8, 6)), {});
+  BOOST_TEST(torus.layout.checks.all());
+  BOOST_TEST(torus.emg_layout.completion.closed == 1u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

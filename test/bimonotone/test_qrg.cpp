@@ -262,7 +262,13 @@ BOOST_AUTO_TEST_CASE(bad_arguments) {
   BOOST_CHECK_THROW(grow_quadrivial_regions(g.m, wrong, g.feature), Invalid_parameter);
   Patch_layout unstructured = g.emg;
   unstructured.patches[0].structured = false;
-  BOOST_CHECK_THROW(grow_quadrivial_regions(g.m, unstructured, g.feature), Invalid_input);
+  BOOST_CHECK_THROW(grow_quadrivial_regions(g.m, unstructured, g.feature), Error);  // a bug of the caller
+  try {
+    grow_quadrivial_regions(g.m, unstructured, g.feature);
+  } catch (const Invalid_input&) {
+    BOOST_ERROR("an unstructured EMG layout is no fault of the mesh (internal error, not invalid input)");
+  } catch (const Error&) {
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

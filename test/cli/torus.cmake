@@ -1,11 +1,29 @@
-# A structured torus cannot be partitioned: exit 2 with a reason.
+# A structured torus (no extraordinary vertex, no boundary) is a valid input: `check`
+# accepts it and counts it, and every pipeline completes it into structured disks
+# (exit 0, valid: true, report.json `completion` records the cut).
 execute_process(COMMAND ${QP} generate ${SHAPE} ${OUT}.off RESULT_VARIABLE rc)
-execute_process(COMMAND ${QP} partition ${OUT}.off --pipeline mcg --out ${OUT}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 2)
-  message(FATAL_ERROR "exit ${rc}, expected 2\n${out}\n${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "generate ${SHAPE}: exit ${rc}")
 endif()
-string(FIND "${err}" "torus" pos)
-if(pos EQUAL -1)
-  message(FATAL_ERROR "the message does not say why: ${err}")
+execute_process(COMMAND ${QP} check ${OUT}.off --json RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "check: exit ${rc}, expected 0\n${out}\n${err}")
 endif()
+string(JSON tori GET "${out}" structured_tori)
+if(NOT tori EQUAL 1)
+  message(FATAL_ERROR "check: structured_tori ${tori}, expected 1\n${out}")
+endif()
+foreach(pipeline mcg emg sc pf enum bimonotone)
+  execute_process(COMMAND ${QP} partition ${OUT}.off --pipeline ${pipeline} --out ${OUT}_${pipeline}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${pipeline}: exit ${rc}, expected 0\n${out}\n${err}")
+  endif()
+  file(READ ${OUT}_${pipeline}/report.json report)
+  string(JSON valid GET "${report}" valid)
+  string(JSON closed GET "${report}" completion closed)
+  string(JSON added GET "${report}" completion paths_added)
+  if(NOT valid OR NOT closed EQUAL 1 OR added LESS 2)
+    message(FATAL_ERROR "${pipeline}: valid ${valid}, completion.closed ${closed}, paths_added ${added}")
+  endif()
+endforeach()

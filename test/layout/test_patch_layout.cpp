@@ -154,15 +154,14 @@ BOOST_AUTO_TEST_CASE(annulus_is_split_into_two_disks) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(structured_torus_is_refused) {
+BOOST_AUTO_TEST_CASE(structured_torus_is_reported_not_refused) {
+  // No track reaches a structured torus: its one region is no disk, which the layout
+  // reports (layout/complete_layout.h then cuts it; test_layout_completion.cpp).
   Quad_mesh m = make_quad_mesh(make_structured_torus(6, 4));
-  BOOST_CHECK_THROW(mcg_layout(m), Invalid_input);
-  try {
-    mcg_layout(m);
-  } catch (const Invalid_input& e) {
-    BOOST_TEST(std::string(e.what()).find("cannot cut it into disks") != std::string::npos);
-  }
-  // A torus next to a box: still refused, naming the torus component.
+  Patch_layout L = mcg_layout(m);
+  BOOST_TEST(!L.checks.structured_disks);
+  BOOST_TEST(L.num_patches() == 1u);
+  // A torus next to a box: the box's patches are disks, the torus one region.
   Polygon_soup two = make_subdivided_box(2);
   Polygon_soup torus = make_structured_torus(6, 4);
   const index_t off = static_cast<index_t>(two.points.size());
@@ -171,7 +170,9 @@ BOOST_AUTO_TEST_CASE(structured_torus_is_refused) {
     for (auto& v : poly) v += off;
     two.polygons.push_back(poly);
   }
-  BOOST_CHECK_THROW(mcg_layout(make_quad_mesh(two)), Invalid_input);
+  Patch_layout L2 = mcg_layout(make_quad_mesh(two));
+  BOOST_TEST(!L2.checks.structured_disks);
+  BOOST_TEST(L2.num_patches() == 7u);
 }
 
 BOOST_AUTO_TEST_CASE(components_are_partitioned_each_on_its_own) {

@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(zero_area_faces_are_reported_not_rejected) {
 
 BOOST_AUTO_TEST_CASE(structured_torus_is_flagged) {
   Quad_mesh_report r = check_quad_mesh(make_structured_torus(12, 8));
-  BOOST_TEST(r.valid);  // a valid input to check; partition refuses it (DESIGN.md)
+  BOOST_TEST(r.valid);  // a valid input: layout completion cuts it into disks
   BOOST_TEST(r.structured_tori == 1u);
   BOOST_TEST(r.genus == 1);
   BOOST_TEST(r.extraordinary_vertices == 0u);

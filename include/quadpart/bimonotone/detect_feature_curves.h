@@ -326,7 +326,7 @@ inline Feature_detection detect_feature_curves(const Quad_mesh& m, const Patch_l
 //! \param edge_normal_difference ‖n_a − n_b‖ per edge (`edge_normal_differences`; 0 on boundary edges)
 //! \param theta_deg unsigned dihedral angle per edge in degrees (geometry/dihedral_angles.h)
 //! \throws Invalid_parameter for arrays of the wrong size or a bad T_Γ;
-//!         Invalid_input when an EMG patch is not a structured disk
+//!         Error when an EMG patch is not a structured disk (a bug of the caller)
 inline Feature_detection detect_features(const Quad_mesh& m, const Patch_layout& emg,
                                          const std::vector<double>& face_nonflatness,
                                          const std::vector<double>& edge_normal_difference,

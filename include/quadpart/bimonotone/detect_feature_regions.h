@@ -234,7 +234,7 @@ inline void bimonotone_quasi_hull(std::vector<std::uint8_t>& mask, index_t a, in
 //!        geometry/face_nonflatness.h)
 //! \param edge_normal_difference ‖n_a − n_b‖ per edge (`edge_normal_differences`)
 //! \throws Invalid_parameter for arrays of the wrong size or a bad T_Γ;
-//!         Invalid_input when an EMG patch is not a structured disk
+//!         Error when an EMG patch is not a structured disk (a bug of the caller)
 inline std::vector<Feature_region> detect_feature_regions(const Quad_mesh& m, const Patch_layout& emg,
                                                           const std::vector<double>& face_nonflatness,
                                                           const std::vector<double>& edge_normal_difference,

@@ -381,8 +381,40 @@ private:
         closed[best] = true;
         continue;
       }
+      if (encloses_extraordinary_vertex(R, chord[best])) {
+        closed[best] = true;  // R would not be bi-monotone (condition 4)
+        continue;
+      }
       for (const Pci_cell& c : chord[best]) take(R, c);
     }
+  }
+
+  //! Whether R with `chord` would hold all the faces of an extraordinary vertex (a corner
+  //! of the chord's faces). The grid development cannot see this at a boundary vertex of
+  //! valence 4 (the corner of a hole: three faces in an L), so it is checked here.
+  bool encloses_extraordinary_vertex(index_t R, const std::vector<Pci_cell>& chord) {
+    std::vector<index_t> from;
+    for (const Pci_cell& c : chord) {
+      from.push_back(part_[c.f]);
+      part_[c.f] = R;  // provisionally, restored below
+    }
+    bool inside = false;
+    for (std::size_t k = 0; k < chord.size() && !inside; ++k)
+      for (int corner = 0; corner < 4 && !inside; ++corner) {
+        const index_t v = t_.face_vertex(chord[k].f, corner);
+        if (!t_.is_extraordinary(v)) continue;
+        bool all = true;
+        const index_t start = t_.vertex_halfedge(v);
+        index_t o = start;
+        do {
+          const index_t g = t_.face(o);
+          if (g != null_index && part_[g] != R) all = false;
+          o = t_.rotate_ccw(o);
+        } while (all && o != start);
+        inside = all;
+      }
+    for (std::size_t k = 0; k < chord.size(); ++k) part_[chord[k].f] = from[k];
+    return inside;
   }
 
   //! `Pci_neighbour_policy::keep_whole`: every partition that `chord` takes faces from

@@ -239,7 +239,8 @@ private:
 //! bi-monotone and lies inside one patch.
 //! \tparam Traits a model of `BimonotoneRegionTraits` (its `shape_value` is used)
 //! \throws Invalid_parameter for wrong array sizes or P_β negative or NaN;
-//!         Invalid_input when a patch of `emg` is not a structured disk (naming its first face)
+//!         Error when a patch of `emg` is not a structured disk (naming its first face; a
+//!         bug of the caller: the pipeline's EMG layouts are completed)
 template <class Traits = Bimonotone_region_traits>
 Bimonotone_layout grow_quadrivial_regions(const Quad_mesh& m, const Patch_layout& emg,
                                           const std::vector<std::uint8_t>& edge_is_feature,
@@ -266,7 +267,7 @@ Bimonotone_layout grow_quadrivial_regions(const Quad_mesh& m, const Patch_layout
   for (std::size_t p = 0; p < emg.patches.size(); ++p) {
     const Patch& patch = emg.patches[p];
     if (!patch.structured)
-      throw Invalid_input("grow_quadrivial_regions: patch " + std::to_string(p) + " (face " +
+      throw Error("grow_quadrivial_regions: patch " + std::to_string(p) + " (face " +
                           std::to_string(patch.faces.empty() ? null_index : patch.faces.front()) +
                           ") is not a structured disk");
     const index_t A = patch.a, B = patch.b;

@@ -4,7 +4,8 @@
 //! its 4 corners, its size a×b and the (i, j) of every face and vertex; annulus patches
 //! are split into two disks (thesis 3.3, last paragraph of the proof); T-junctions are
 //! counted and the layout is checked (structured disks, no extraordinary vertex inside
-//! a patch, no dangling track).
+//! a patch, no dangling track). Regions that stay no structured disk are completed by
+//! layout/complete_layout.h.
 //!
 //! Grid convention: face f at (i, j) with frame k0 has corner k0 at grid point (i, j),
 //! k0+1 at (i+1, j), k0+2 at (i+1, j+1), k0+3 at (i, j+1); halfedge 4f+k0 runs along +i.
@@ -55,6 +56,27 @@ struct Patch_layout_checks {
   bool all() const { return structured_disks && no_interior_extraordinary_vertex && no_dangling_track; }
 };
 
+//! What layout completion (layout/complete_layout.h) did: the regions it found that were
+//! no structured disk after the annulus split, by kind (each counted once, as first
+//! found), and the paths it added. All zero when every region was a structured disk.
+struct Layout_completion {
+  std::size_t annuli = 0;             //!< χ = 0, two boundary loops, at least one on a track
+  std::size_t cylinders = 0;          //!< χ = 0, both boundary loops on the mesh boundary
+  std::size_t multiply_connected = 0; //!< three or more boundary loops, or two with a handle
+  std::size_t handles = 0;            //!< one boundary loop, genus > 0
+  std::size_t closed = 0;             //!< no boundary at all (a structured torus, ...)
+  std::size_t other = 0;              //!< topological disks that are no a×b grid (seams, pinches, concave corners)
+  std::size_t failed = 0;             //!< regions left unstructured (no cut found)
+  std::size_t paths_added = 0;        //!< completion paths (fixed paths of the graph)
+  std::size_t edges_added = 0;        //!< edges on those paths
+  std::size_t regions_cut() const { return annuli + cylinders + multiply_connected + handles + closed + other; }
+  Layout_completion& operator+=(const Layout_completion& o) {
+    annuli += o.annuli, cylinders += o.cylinders, multiply_connected += o.multiply_connected, handles += o.handles;
+    closed += o.closed, other += o.other, failed += o.failed, paths_added += o.paths_added, edges_added += o.edges_added;
+    return *this;
+  }
+};
+
 //! The patch layout of a quad mesh. Per-face arrays are indexed by face, per-edge by edge.
 struct Patch_layout {
   std::vector<index_t> face_patch;             //!< patch id of each face
@@ -74,64 +96,56 @@ struct Patch_layout {
   //! `patches.size() - annuli_split` patches).
   std::size_t annuli_split = 0;
   Patch_layout_checks checks;
+  //! What layout completion (layout/complete_layout.h) added to reach this layout.
+  Layout_completion completion;
   std::size_t num_patches() const { return patches.size(); }
 };
 
-//! The layout of `m` cut along the edges flagged in `edge_on_graph` (per edge id; mesh
-//! boundary edges count as graph edges whatever their flag).
-//! \throws Invalid_input when a component is a structured torus (no extraordinary
-//! vertex, no boundary): a motorcycle graph cannot cut it into disks (DESIGN.md).
-inline Patch_layout compute_patch_layout(const Quad_mesh& m, const std::vector<std::uint8_t>& edge_on_graph) {
-  const Quad_topology& t = m.topology;
-  const index_t nf = t.num_faces(), ne = t.num_edges(), nv = t.num_vertices();
-  if (static_cast<index_t>(edge_on_graph.size()) != ne)
-    throw Invalid_parameter("edge_on_graph has " + std::to_string(edge_on_graph.size()) + " entries for " +
-                            std::to_string(ne) + " edges");
-  internal::require_no_structured_torus(t);
+namespace internal {
 
-  Patch_layout L;
-  L.edge_is_patch_boundary.resize(ne);
-  for (index_t e = 0; e < ne; ++e) L.edge_is_patch_boundary[e] = (edge_on_graph[e] || t.is_boundary_edge(e)) ? 1 : 0;
-
-  internal::Patch_developer dev(m, L.edge_is_patch_boundary);
-  dev.flood_fill();
-  std::vector<char> from_annulus(nf, 0);
-  // Two passes at most: annuli (thesis 3.3) are cut into two disks in the first, and
-  // only then is the fill done again.
-  for (int pass = 0; pass < 2; ++pass) {
-    L.patches.clear();
-    L.checks.structured_disks = true;
-    L.face_patch.assign(nf, null_index);
-    L.face_i.assign(nf, null_index);
-    L.face_j.assign(nf, null_index);
-    L.face_frame.assign(nf, 0);
-    bool split = false;
-    for (std::size_t p = 0; p < dev.num_groups(); ++p) {
-      Patch patch;
-      const index_t first = dev.first_face(p);
-      patch.component = t.face_component(first);
-      patch.from_annulus = from_annulus[first] != 0;
-      if (dev.develop(p)) {
-        dev.fill_patch(patch, L.face_i, L.face_j, L.face_frame);
+//! One fill of `L` from the developer's groups (`dev.flood_fill()` done): patches, per-face
+//! grid indices. With `split`, annuli are cut into two disks (thesis 3.3) and true is
+//! returned when one was; `from_annulus` flags the faces of split annuli.
+inline bool fill_layout(const Quad_topology& t, Patch_developer& dev, Patch_layout& L, std::vector<char>& from_annulus,
+                        bool split) {
+  const index_t nf = t.num_faces();
+  L.patches.clear();
+  L.checks.structured_disks = true;
+  L.face_patch.assign(nf, null_index);
+  L.face_i.assign(nf, null_index);
+  L.face_j.assign(nf, null_index);
+  L.face_frame.assign(nf, 0);
+  bool did_split = false;
+  for (std::size_t p = 0; p < dev.num_groups(); ++p) {
+    Patch patch;
+    const index_t first = dev.first_face(p);
+    patch.component = t.face_component(first);
+    patch.from_annulus = from_annulus[first] != 0;
+    if (dev.develop(p)) {
+      dev.fill_patch(patch, L.face_i, L.face_j, L.face_frame);
+    } else {
+      patch.faces = dev.faces(p);
+      if (split && dev.split_annulus(p, L.edge_is_patch_boundary)) {
+        ++L.annuli_split;
+        did_split = true;
+        for (index_t f : patch.faces) from_annulus[f] = 1;
       } else {
-        patch.faces = dev.faces(p);
-        if (pass == 0 && dev.split_annulus(p, L.edge_is_patch_boundary)) {
-          ++L.annuli_split;
-          split = true;
-          for (index_t f : patch.faces) from_annulus[f] = 1;
-        } else {
-          L.checks.structured_disks = false;
-        }
+        L.checks.structured_disks = false;
       }
-      for (index_t f : patch.faces) L.face_patch[f] = static_cast<index_t>(p);
-      L.patches.push_back(std::move(patch));
     }
-    if (!split) break;
-    dev.flood_fill();
+    for (index_t f : patch.faces) L.face_patch[f] = static_cast<index_t>(p);
+    L.patches.push_back(std::move(patch));
   }
+  return did_split;
+}
 
-  // Vertex checks and T-junctions, from the number of patch-boundary edges at each vertex.
-  // Every edge is left once from each end, by an interior or a boundary halfedge.
+//! Vertex checks and T-junctions, from the number of patch-boundary edges at each vertex.
+//! Every edge is left once from each end, by an interior or a boundary halfedge.
+inline void count_layout_vertices(const Quad_topology& t, Patch_layout& L) {
+  const index_t nv = t.num_vertices();
+  L.checks.no_interior_extraordinary_vertex = true;
+  L.checks.no_dangling_track = true;
+  L.t_junctions = L.boundary_t_junctions = 0;
   std::vector<int> degree(nv, 0);
   for (index_t h = 0; h < t.num_halfedges(); ++h) degree[t.origin(h)] += L.edge_is_patch_boundary[t.edge(h)];
   for (index_t v = 0; v < nv; ++v) {
@@ -143,6 +157,36 @@ inline Patch_layout compute_patch_layout(const Quad_mesh& m, const std::vector<s
       else ++L.t_junctions;
     }
   }
+}
+
+} // namespace internal
+
+//! The layout of `m` cut along the edges flagged in `edge_on_graph` (per edge id; mesh
+//! boundary edges count as graph edges whatever their flag). Regions that are no
+//! structured disk even after the annulus split (a structured torus, the band around a
+//! handle, ...) are reported by `checks.structured_disks`; layout/complete_layout.h cuts
+//! them with extra paths.
+inline Patch_layout compute_patch_layout(const Quad_mesh& m, const std::vector<std::uint8_t>& edge_on_graph) {
+  const Quad_topology& t = m.topology;
+  const index_t nf = t.num_faces(), ne = t.num_edges();
+  if (static_cast<index_t>(edge_on_graph.size()) != ne)
+    throw Invalid_parameter("edge_on_graph has " + std::to_string(edge_on_graph.size()) + " entries for " +
+                            std::to_string(ne) + " edges");
+
+  Patch_layout L;
+  L.edge_is_patch_boundary.resize(ne);
+  for (index_t e = 0; e < ne; ++e) L.edge_is_patch_boundary[e] = (edge_on_graph[e] || t.is_boundary_edge(e)) ? 1 : 0;
+
+  internal::Patch_developer dev(m, L.edge_is_patch_boundary);
+  dev.flood_fill();
+  std::vector<char> from_annulus(nf, 0);
+  // Two passes at most: annuli (thesis 3.3) are cut into two disks in the first, and
+  // only then is the fill done again.
+  if (internal::fill_layout(t, dev, L, from_annulus, true)) {
+    dev.flood_fill();
+    internal::fill_layout(t, dev, L, from_annulus, false);
+  }
+  internal::count_layout_vertices(t, L);
   return L;
 }
 

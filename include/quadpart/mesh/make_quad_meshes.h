@@ -236,7 +236,7 @@ inline Polygon_soup make_open_grid(int nu, int nv, double du = 1, double dv = 1)
 //! A torus around the z axis: nu quads along the major circle (radius R), nv along
 //! the minor one (radius r); vertex (i, j) has index i + j nu.
 //! \post V = F = nu nv, E = 2 nu nv, genus 1, every vertex valence 4: a structured
-//!       torus, which `check_quad_mesh` accepts and `partition` refuses.
+//!       torus, which layout completion (layout/complete_layout.h) cuts into disks.
 //! \throws Invalid_parameter when nu or nv is below 3 (edges would repeat) or not 0 < r < R
 inline Polygon_soup make_structured_torus(int nu, int nv, double R = 2, double r = 0.7) {
   internal::require_at_least(nu, 3, "make_structured_torus: nu");

@@ -46,7 +46,6 @@ struct Feature_curve_particle_stage {
 //! each sub-mesh's vertices (`Sub_mesh_complexity::restricted`). Reads:
 //! cut_and_merge.feature_particles. Writes: cut_and_merge.particles, cut, n_j before and
 //! after, per sub-mesh particles and junctions, t_cut_ms. Not listed.
-//! \throws Invalid_input for a structured torus component (DESIGN.md)
 struct Mesh_cut_stage {
   static constexpr const char* name = "mesh_cut";
   struct Options {
@@ -64,7 +63,6 @@ struct Mesh_cut_stage {
     const auto t0 = std::chrono::steady_clock::now();
     const Quad_mesh& m = *s.mesh;
     const Quad_topology& t = m.topology;
-    internal::require_no_structured_torus(t);
     Cut_and_merge_state& c = s.cut_and_merge;
     c.particles = make_particle_set(m, c.feature_particles.seeds);
     c.junctions_before = static_cast<index_t>(
@@ -163,6 +161,7 @@ struct Fallback_stage {
     s.speed_control = f.speed_control;
     s.feature_curves = std::move(f.feature_curves);
     s.feature_curves_dropped = f.feature_curves_dropped;
+    s.layout.completion = f.layout.completion;  // what completion added inside the fallback
     set_graph(s, std::move(f.graph), record, name);
     record.name = "fallback_" + fallback_name;
     s.cut_and_merge.t_fallback_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -16,6 +16,7 @@
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/layout/complete_layout.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
@@ -119,11 +120,17 @@ struct Pipeline_state {
   const Quad_topology& topology() const { return mesh->topology; }
 };
 
-//! Sets `state.graph`, its layout and a record with G_W, paths and patches.
+//! Sets `state.graph` and its layout, completed (layout/complete_layout.h: regions that
+//! are no structured disk get extra fixed paths, which G_W counts), and a record with
+//! G_W, paths and patches. `layout.completion` sums what completion added over the
+//! stages so far.
 inline void set_graph(Pipeline_state& s, Motorcycle_graph g, Stage_record& record, const char* name) {
+  const Layout_completion before = s.layout.completion;
   s.graph = std::move(g);
   s.has_graph = true;
   s.layout = compute_patch_layout(*s.mesh, s.graph);
+  s.layout.completion = before;
+  complete_layout(*s.mesh, s.graph, s.layout, s.theta, s.cost);
   record.name = name;
   record.global_cost = global_path_cost(s.graph, s.topology(), s.theta, s.cost);
   record.paths = s.graph.num_paths();

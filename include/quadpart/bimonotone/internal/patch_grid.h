@@ -44,11 +44,13 @@ constexpr int grid_di[4] = {1, -1, 0, 0};
 constexpr int grid_dj[4] = {0, 0, 1, -1};
 
 //! The grid of patch `p` of `L`.
-//! \throws Invalid_input when the patch is not a structured disk (it has no grid).
+//! \throws Error when the patch is not a structured disk (it has no grid): the EMG
+//!         layouts of the pipeline are completed (layout/complete_layout.h), so this is a
+//!         bug of the caller, never a fault of the mesh.
 inline Patch_grid make_patch_grid(const Quad_topology& t, const Patch_layout& L, index_t p) {
   const Patch& patch = L.patches[p];
   if (!patch.structured)
-    throw Invalid_input("feature detection: EMG patch " + std::to_string(p) + " (face " +
+    throw Error("feature detection: EMG patch " + std::to_string(p) + " (face " +
                         std::to_string(patch.faces.empty() ? null_index : patch.faces.front()) +
                         ") is not a structured disk, so it has no grid (thesis 3.3)");
   Patch_grid g;

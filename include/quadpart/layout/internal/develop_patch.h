@@ -19,25 +19,6 @@ struct Patch;
 
 namespace internal {
 
-//! Throws `Invalid_input` for the first component with neither boundary nor
-//! extraordinary vertex (DESIGN.md; thesis 3.3, theorem).
-inline void require_no_structured_torus(const Quad_topology& t) {
-  const index_t nc = t.num_components();
-  std::vector<char> open(nc, 0);
-  std::vector<index_t> first_face(nc, null_index);
-  for (index_t f = t.num_faces() - 1; f >= 0; --f) first_face[t.face_component(f)] = f;
-  for (index_t v = 0; v < t.num_vertices(); ++v) {
-    if (t.is_isolated(v) || !(t.is_extraordinary(v) || t.is_boundary_vertex(v))) continue;
-    index_t h = t.vertex_halfedge(v);
-    open[t.face_component(t.face(t.is_boundary_halfedge(h) ? t.twin(h) : h))] = 1;
-  }
-  for (index_t c = 0; c < nc; ++c)
-    if (!open[c])
-      throw Invalid_input("component " + std::to_string(c) + " (face " + std::to_string(first_face[c]) +
-                          ") is a structured torus (no extraordinary vertex, no boundary): a motorcycle graph "
-                          "cannot cut it into disks");
-}
-
 class Patch_developer {
 public:
   Patch_developer(const Quad_mesh& m, const std::vector<std::uint8_t>& patch_boundary)
