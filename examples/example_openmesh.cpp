@@ -1,5 +1,5 @@
 // The three thesis pipelines on an OpenMesh PolyMesh (through CGAL's graph traits for
-// OpenMesh; double-precision points, DESIGN.md).
+// OpenMesh; double-precision points, doc/mesh_layer.md).
 //   example_openmesh [MESH]   (default: a generated L-shaped block)
 #include "example_pipelines.h"
 

@@ -1,37 +1,29 @@
 // Small helpers of the command-line tool: output folders, JSON files, shapes.
-#ifndef QUADPART_EXAMPLES_CLI_COMMON_H
-#define QUADPART_EXAMPLES_CLI_COMMON_H
+#include "cli_common.h"
 
 #include <quadpart/exceptions.h>
-#include <quadpart/fitting/deviation.h>
 #include <quadpart/io/internal/atomic_file.h>
-#include <quadpart/mesh/quad_mesh_report.h>
-#include <quadpart/parameter_table.h>
 #include <quadpart/io/write_polygon_soup.h>
 #include <quadpart/mesh/make_quad_meshes.h>
 
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
-#include <string>
 #include <system_error>
-#include <vector>
 
 namespace cli {
 
-inline void make_directory(const std::string& dir) {
+void make_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw quadpart::Error("cannot create output folder '" + dir + "': " + ec.message());
 }
 
-inline void write_json(const std::string& path, const nlohmann::ordered_json& j) {
+void write_json(const std::string& path, const nlohmann::ordered_json& j) {
   quadpart::internal::write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
 }
 
-//! report.json `input` (DESIGN.md), shared by every pipeline.
-inline nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input) {
+//! report.json `input` (doc/command_line.md), shared by every pipeline.
+nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input) {
   return {{"vertices", input.vertices},
           {"faces", input.faces},
           {"extraordinary_vertices", input.extraordinary_vertices},
@@ -41,7 +33,7 @@ inline nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input
 }
 
 //! report.json `parameters`: every effective value of `pipeline` (and fitting), typed.
-inline nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& params, const std::string& pipeline,
+nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& params, const std::string& pipeline,
                                               bool fit) {
   nlohmann::ordered_json pj = nlohmann::ordered_json::object();
   for (const auto& kv : params.effective(pipeline, fit)) {
@@ -54,8 +46,8 @@ inline nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& 
 }
 
 //! The deviation keys of report.json `fit`, appended to `fit`: `rms` and `max` of the
-//! union of both directions (DESIGN.md), the bbox diagonal, relative values, each direction.
-inline void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_report& d) {
+//! union of both directions (doc/command_line.md), the bbox diagonal, relative values, each direction.
+void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_report& d) {
   fit["rms"] = d.both.rms;
   fit["max"] = d.both.max;
   fit["bbox_diagonal"] = d.bbox_diagonal;
@@ -65,16 +57,16 @@ inline void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Devi
 }
 
 //! patch_id.txt: one id per input face, in input order.
-inline void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch) {
+void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch) {
   quadpart::internal::write_file_atomically(path, [&](std::ostream& out) {
     for (quadpart::index_t id : face_patch) out << id << '\n';
   });
 }
 
-inline void write_off(const std::string& path, const quadpart::Polygon_soup& soup) { quadpart::write_off(path, soup); }
+void write_off(const std::string& path, const quadpart::Polygon_soup& soup) { quadpart::write_off(path, soup); }
 
 //! The shapes of `quadpart generate` (k = 0: the shape's default resolution).
-inline quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
+quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
   using namespace quadpart;
   if (k < 0) throw Invalid_parameter("--k must be at least 0");
   if (shape == "box") return make_subdivided_box(k ? k : 8);
@@ -97,5 +89,3 @@ inline quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
 }
 
 } // namespace cli
-
-#endif

@@ -1,11 +1,9 @@
 // `quadpart partition MESH --pipeline bimonotone`: the bi-monotone pipeline of thesis
 // ch. 3 (EMG, feature detection, QRG, screening, PCI) and, with --fit, least-squares
 // B-spline surfaces trimmed to each partition (3.7). Writes the same five files as the
-// other pipelines (DESIGN.md "The command-line tool"); see doc/command_line.md for how
+// other pipelines (doc/command_line.md); see doc/command_line.md for how
 // the report's keys read for partitions that are not a×b grids.
-#ifndef QUADPART_EXAMPLES_BIMONOTONE_COMMAND_H
-#define QUADPART_EXAMPLES_BIMONOTONE_COMMAND_H
-
+#include "cli.h"
 #include "cli_common.h"
 
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
@@ -33,8 +31,8 @@
 
 namespace cli {
 
-//! The options of the pipeline from `--set` values (DESIGN.md parameter table).
-inline quadpart::Bimonotone_partition_options bimonotone_options(const quadpart::Parameter_values& params) {
+//! The options of the pipeline from `--set` values (doc/manual.md, parameter table).
+static quadpart::Bimonotone_partition_options bimonotone_options(const quadpart::Parameter_values& params) {
   const std::string p = "bimonotone";
   quadpart::Bimonotone_partition_options o;
   o.crease_angle = params.get_real("crease_angle", p);
@@ -49,7 +47,7 @@ inline quadpart::Bimonotone_partition_options bimonotone_options(const quadpart:
 //! Corner vertices of a partition: grid points where its boundary turns, i.e. where
 //! one or three of the four surrounding cells belong to it, or two diagonal ones.
 //! Sorted by grid point (j, then i).
-inline std::vector<quadpart::index_t> bimonotone_partition_corners(const quadpart::Quad_mesh& m,
+static std::vector<quadpart::index_t> bimonotone_partition_corners(const quadpart::Quad_mesh& m,
                                                                   const quadpart::Bimonotone_partition& P) {
   using quadpart::index_t;
   std::map<std::pair<index_t, index_t>, bool> cell;
@@ -77,7 +75,7 @@ inline std::vector<quadpart::index_t> bimonotone_partition_corners(const quadpar
   return corners;
 }
 
-inline nlohmann::ordered_json bimonotone_layout_json(const quadpart::Quad_mesh& m, const quadpart::Bimonotone_layout& L) {
+static nlohmann::ordered_json bimonotone_layout_json(const quadpart::Quad_mesh& m, const quadpart::Bimonotone_layout& L) {
   nlohmann::ordered_json partitions = nlohmann::ordered_json::array();
   for (std::size_t p = 0; p < L.partitions.size(); ++p) {
     const quadpart::Bimonotone_partition& P = L.partitions[p];
@@ -102,7 +100,7 @@ inline nlohmann::ordered_json bimonotone_layout_json(const quadpart::Quad_mesh& 
 }
 
 //! Runs the pipeline and writes DIR; returns the exit code (0 valid, 1 invalid layout).
-inline int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
+int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
                                   const std::string& dir) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
@@ -133,7 +131,7 @@ inline int run_bimonotone_command(const std::string& path, const quadpart::Param
   }
   auto t3 = Clock::now();
 
-  // Counts shared with the other pipelines (DESIGN.md report.json).
+  // Counts shared with the other pipelines (doc/command_line.md, report.json).
   const Quad_topology& t = m.topology;
   std::vector<int> degree(t.num_vertices(), 0);
   for (index_t h = 0; h < t.num_halfedges(); ++h) degree[t.origin(h)] += L.edge_is_partition_boundary[t.edge(h)];
@@ -215,4 +213,3 @@ inline int run_bimonotone_command(const std::string& path, const quadpart::Param
 
 } // namespace cli
 
-#endif

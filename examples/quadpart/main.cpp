@@ -1,4 +1,4 @@
-// quadpart: the command-line tool (DESIGN.md, "The command-line tool").
+// quadpart: the command-line tool (doc/command_line.md).
 //
 //   quadpart check MESH [--json]
 //   quadpart base-complex MESH --out DIR
@@ -8,8 +8,8 @@
 //
 // Exit codes: 0 success, 2 invalid input or arguments (one line naming the offending
 // element on stderr), 1 an unexpected internal error.
+#include "cli.h"
 #include "cli_common.h"
-#include "partition_command.h"
 
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>

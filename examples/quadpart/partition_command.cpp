@@ -1,9 +1,6 @@
 // `quadpart partition`: runs a pipeline and writes report.json, patch_id.txt,
-// patches.ply, layout.obj and layout.json (DESIGN.md, "The command-line tool").
-#ifndef QUADPART_EXAMPLES_PARTITION_COMMAND_H
-#define QUADPART_EXAMPLES_PARTITION_COMMAND_H
-
-#include "bimonotone_command.h"
+// patches.ply, layout.obj and layout.json (doc/command_line.md).
+#include "cli.h"
 #include "cli_common.h"
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
@@ -47,12 +44,12 @@ struct Partition_result {
   bool has_layout = false;
 };
 
-inline double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
 //! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs").
-inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
+static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
                                                 const std::string& pipeline, const quadpart::Parameter_values& params) {
   using namespace quadpart;
   Partition_result r;
@@ -173,7 +170,7 @@ inline Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   return r;
 }
 
-inline ordered_json layout_json(const quadpart::Patch_layout& L) {
+static ordered_json layout_json(const quadpart::Patch_layout& L) {
   ordered_json patches = ordered_json::array();
   for (std::size_t p = 0; p < L.patches.size(); ++p) {
     const quadpart::Patch& P = L.patches[p];
@@ -195,7 +192,7 @@ inline ordered_json layout_json(const quadpart::Patch_layout& L) {
   return j;
 }
 
-inline int run_partition_command(const std::string& path, const std::string& pipeline,
+int run_partition_command(const std::string& path, const std::string& pipeline,
                                  const std::vector<std::string>& sets, bool fit, const std::string& dir) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
@@ -259,7 +256,7 @@ inline int run_partition_command(const std::string& path, const std::string& pip
   if (fit && !r.layout.checks.all()) {
     report["fit"] = {{"method", params.get("fit", pipeline)}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
-    // fit.rms / fit.max: the union of both directions (DESIGN.md).
+    // fit.rms / fit.max: the union of both directions (doc/command_line.md).
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, deviation);
     f["continuity"] = {{"shared_edges", continuity.shared_edges},
@@ -302,4 +299,3 @@ inline int run_partition_command(const std::string& path, const std::string& pip
 
 } // namespace cli
 
-#endif

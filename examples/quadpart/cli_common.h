@@ -1,0 +1,42 @@
+// Small helpers of the command-line tool: output folders, JSON files, shapes.
+#ifndef QUADPART_CLI_COMMON_H
+#define QUADPART_CLI_COMMON_H
+
+#include <quadpart/fitting/deviation.h>
+#include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_mesh_report.h>
+#include <quadpart/parameter_table.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace cli {
+
+void make_directory(const std::string& dir);
+
+void write_json(const std::string& path, const nlohmann::ordered_json& j);
+
+//! report.json `input` (doc/command_line.md), shared by every pipeline.
+nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input);
+
+//! report.json `parameters`: every effective value of `pipeline` (and fitting), typed.
+nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& params, const std::string& pipeline,
+                                       bool fit);
+
+//! The deviation keys of report.json `fit`, appended to `fit`: `rms` and `max` of the
+//! union of both directions (doc/command_line.md), the bbox diagonal, relative values, each direction.
+void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_report& d);
+
+//! patch_id.txt: one id per input face, in input order.
+void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch);
+
+void write_off(const std::string& path, const quadpart::Polygon_soup& soup);
+
+//! The shapes of `quadpart generate` (k = 0: the shape's default resolution).
+quadpart::Polygon_soup generate_shape(const std::string& shape, int k);
+
+} // namespace cli
+
+#endif
