@@ -4,7 +4,8 @@ find_package(nlohmann_json 3 REQUIRED)
 # The command-line tool: its own folder, one translation unit per command (they compile
 # in parallel).
 add_executable(quadpart_cli quadpart/main.cpp quadpart/cli_common.cpp quadpart/partition_command.cpp
-               quadpart/bimonotone_command.cpp)
+               quadpart/bimonotone_command.cpp
+               quadpart/input_mesh.cpp quadpart/collection_command.cpp)
 set_target_properties(quadpart_cli PROPERTIES OUTPUT_NAME quadpart)
 target_link_libraries(quadpart_cli PRIVATE quadpart::quadpart CLI11::CLI11 nlohmann_json::nlohmann_json)
 

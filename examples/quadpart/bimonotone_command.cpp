@@ -5,6 +5,7 @@
 // the report's keys read for partitions that are not a×b grids.
 #include "cli.h"
 #include "cli_common.h"
+#include "input_mesh.h"
 
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
 #include <quadpart/io/internal/atomic_file.h>
@@ -115,10 +116,10 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
   const Bimonotone_partition_options options = bimonotone_options(params);
 
   auto t0 = Clock::now();
-  Polygon_soup soup = read_polygon_soup(path);
+  Input_mesh in = read_input_mesh(path, params, pipeline);
+  const Quad_mesh& m = in.mesh;
+  const Quad_mesh_report& input = in.report;
   auto t1 = Clock::now();
-  Quad_mesh_report input;
-  Quad_mesh m = make_quad_mesh(std::move(soup), &input);
   Bimonotone_partitioning r = partition_bimonotone(m, options);
   auto t2 = Clock::now();
   const Bimonotone_layout& L = r.layout;
@@ -168,6 +169,7 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
                       {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
                       {"no_feature_edge_inside", L.checks.no_feature_edge_inside}};
   report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
+  if (in.refinement != Refinement::none) report["refine"] = refinement_json(in);
   if (fit && !L.checks.all()) {
     report["fit"] = {{"method", "approximate"}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
@@ -188,6 +190,7 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
                           {"qrg_partitions", r.qrg_layout.num_partitions()}};
 
   make_directory(dir);
+  write_refinement(dir, in);
   write_patch_ids(dir + "/patch_id.txt", L.face_partition);
   write_patches_ply(dir + "/patches.ply", m, L.face_partition);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_partition_boundary);

@@ -14,6 +14,20 @@ namespace cli {
 int run_partition_command(const std::string& path, const std::string& pipeline, const std::vector<std::string>& sets,
                           bool fit, const std::string& dir);
 
+//! Throws `Invalid_parameter` for an unknown pipeline, key or value, or a key the
+//! pipeline does not read; returns the validated values.
+quadpart::Parameter_values validate_partition_arguments(const std::string& pipeline,
+                                                        const std::vector<std::string>& sets, bool fit);
+
+//! `quadpart partition MESH... --jobs N` with several meshes: one sub-folder per mesh
+//! and summary.csv / summary.json in `dir`; returns 0 when every mesh succeeded, 1
+//! when any internal error (or invalid layout) occurred, 2 otherwise.
+int run_collection_command(const std::vector<std::string>& meshes, const std::string& pipeline,
+                           const std::vector<std::string>& sets, bool fit, const std::string& dir, int jobs);
+
+//! Sub-folder names of a collection: file stems, `name-2`, `name-3`, ... on collisions.
+std::vector<std::string> collection_folders(const std::vector<std::string>& meshes);
+
 //! The bi-monotone pipeline of `quadpart partition` (thesis ch. 3).
 int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
                            const std::string& dir);

@@ -4,6 +4,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/write_polygon_soup.h>
+#include <quadpart/mesh/make_quad_dominant_mesh.h>
 #include <quadpart/mesh/make_quad_meshes.h>
 
 #include <filesystem>
@@ -63,7 +64,13 @@ void write_patch_ids(const std::string& path, const std::vector<quadpart::index_
   });
 }
 
-void write_off(const std::string& path, const quadpart::Polygon_soup& soup) { quadpart::write_off(path, soup); }
+void write_off(const std::string& path, const quadpart::Polygon_soup& soup) {
+  // The file's extension decides (.obj, .ply; anything else: OFF).
+  const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  if (ext == ".obj" || ext == ".OBJ") quadpart::write_obj(path, soup);
+  else if (ext == ".ply" || ext == ".PLY") quadpart::write_ply(path, soup);
+  else quadpart::write_off(path, soup);
+}
 
 //! The shapes of `quadpart generate` (k = 0: the shape's default resolution).
 quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
@@ -85,7 +92,12 @@ quadpart::Polygon_soup generate_shape(const std::string& shape, int k) {
           if (x < n || y < n) voxels.push_back({x, y, z});
     return make_voxel_surface(voxels, 0);
   }
-  throw Invalid_parameter("unknown shape '" + shape + "' (box, grid, torus, lshape, cross, sample)");
+  if (shape == "quad_dominant") {
+    // The sample block with some quads split into triangles and some coplanar pairs
+    // merged into hexagons (partition it with --set refine=linear or catmull_clark).
+    return make_quad_dominant_mesh(generate_shape("sample", k ? k : 3));
+  }
+  throw Invalid_parameter("unknown shape '" + shape + "' (box, grid, torus, lshape, cross, sample, quad_dominant)");
 }
 
 } // namespace cli

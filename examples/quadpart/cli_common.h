@@ -32,6 +32,7 @@ void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_r
 //! patch_id.txt: one id per input face, in input order.
 void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch);
 
+//! Writes OBJ for *.obj, ASCII PLY for *.ply and OFF otherwise.
 void write_off(const std::string& path, const quadpart::Polygon_soup& soup);
 
 //! The shapes of `quadpart generate` (k = 0: the shape's default resolution).

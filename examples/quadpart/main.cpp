@@ -5,6 +5,7 @@
 //   quadpart generate SHAPE FILE [--k N]
 //   quadpart demo --out DIR
 //   quadpart partition MESH --pipeline NAME [--set key=value]... [--fit] --out DIR
+//   quadpart partition MESH... --pipeline NAME [--set key=value]... [--fit] --out DIR [--jobs N]
 //
 // Exit codes: 0 success, 2 invalid input or arguments (one line naming the offending
 // element on stderr), 1 an unexpected internal error.
@@ -209,16 +210,20 @@ int main(int argc, char** argv) {
   bc->add_option("MESH", mesh, "OFF, OBJ or PLY file")->required();
   bc->add_option("--out", out, "output folder")->required();
 
-  auto* gen = app.add_subcommand("generate", "write a generated quad mesh (box, grid, torus, lshape, cross, sample)");
+  auto* gen = app.add_subcommand("generate", "write a generated quad mesh (box, grid, torus, lshape, cross, sample; quad_dominant: with triangles and hexagons)");
   gen->add_option("SHAPE", shape, "shape name")->required();
-  gen->add_option("FILE", file, "output OFF file")->required();
+  gen->add_option("FILE", file, "output file (.obj, .ply, else OFF)")->required();
   gen->add_option("--k", k, "resolution (subdivisions per unit; 0 = the shape's default)");
 
   auto* demo = app.add_subcommand("demo", "the main job on the bundled sample mesh");
   demo->add_option("--out", out, "output folder")->required();
 
   auto* part = app.add_subcommand("partition", "partition a quad mesh into patches");
-  part->add_option("MESH", mesh, "OFF, OBJ or PLY file")->required();
+  std::vector<std::string> meshes;
+  int jobs = 1;
+  part->add_option("MESH", meshes, "OFF, OBJ or PLY file(s); several: one sub-folder each plus summary.csv/.json")
+      ->required();
+  part->add_option("--jobs", jobs, "meshes partitioned at once (several MESH arguments)")->check(CLI::PositiveNumber);
   part->add_option("--pipeline", pipeline, "mcg, emg, sc, pf, enum or bimonotone")->required();
   part->add_option("--set", sets, "key=value (see the parameter table in the manual)");
   part->add_flag("--fit", fit, "fit B-spline surfaces to the patches");
@@ -236,7 +241,8 @@ int main(int argc, char** argv) {
     if (*bc) return run_base_complex(mesh, out);
     if (*gen) return run_generate(shape, file, k);
     if (*demo) return run_demo(out);
-    if (*part) return cli::run_partition_command(mesh, pipeline, sets, fit, out);
+    if (*part && meshes.size() == 1) return cli::run_partition_command(meshes[0], pipeline, sets, fit, out);
+    if (*part) return cli::run_collection_command(meshes, pipeline, sets, fit, out, jobs);
   } catch (const Invalid_input& e) {
     std::cerr << "quadpart: invalid input: " << e.what() << std::endl;
     return 2;

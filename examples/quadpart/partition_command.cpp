@@ -2,6 +2,8 @@
 // patches.ply, layout.obj and layout.json (doc/command_line.md).
 #include "cli.h"
 #include "cli_common.h"
+#include "input_mesh.h"
+#include "progress_line.h"
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
@@ -50,9 +52,12 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
 
 //! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs").
 static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
-                                                const std::string& pipeline, const quadpart::Parameter_values& params) {
+                                                const std::string& pipeline, const quadpart::Parameter_values& params,
+                                                Progress_line& line) {
   using namespace quadpart;
+  using Progress_visitor = Progress_visitor_t<Progress_event, Pipeline_state, Stage_record>;
   Partition_result r;
+  line.show("quadpart: " + pipeline + " ...");
   if (pipeline == "mcg") {
     r.graph = trace_motorcycle_graph(m);
   } else if (pipeline == "emg") {
@@ -76,7 +81,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     o.max_graphs = static_cast<std::uint64_t>(params.get_integer("max_graphs", pipeline));
     o.time_limit_s = params.get_real("time_limit_s", pipeline);
     o.threads = static_cast<unsigned>(params.get_integer("threads", pipeline));
-    Cut_and_merge_partition cm = partition_cut_and_merge(m, o);
+    Cut_and_merge_partition cm = partition_cut_and_merge(m, o, Progress_visitor{&line});
     r.graph = std::move(cm.graph);
     r.layout = std::move(cm.layout);
     r.has_layout = true;
@@ -145,7 +150,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     o.search = params.get("search", pipeline) == "random" ? Pf_search::random : Pf_search::greedy;
     o.seed = static_cast<std::uint32_t>(params.get_integer("seed", pipeline));
     if (params.is_set("features")) o.feature_edges = read_feature_edges(params.get("features", pipeline));
-    Path_flipping_partition pf = partition_path_flipping(m, o);
+    Path_flipping_partition pf = partition_path_flipping(m, o, Progress_visitor{&line});
     r.graph = std::move(pf.graph);
     r.layout = std::move(pf.layout);
     r.has_layout = true;
@@ -192,25 +197,33 @@ static ordered_json layout_json(const quadpart::Patch_layout& L) {
   return j;
 }
 
-int run_partition_command(const std::string& path, const std::string& pipeline,
-                                 const std::vector<std::string>& sets, bool fit, const std::string& dir) {
+quadpart::Parameter_values validate_partition_arguments(const std::string& pipeline,
+                                                        const std::vector<std::string>& sets, bool fit) {
   using namespace quadpart;
-  using Clock = std::chrono::steady_clock;
   const auto& names = pipeline_names();
   if (std::find(names.begin(), names.end(), pipeline) == names.end())
     throw Invalid_parameter("unknown pipeline '" + pipeline + "' (mcg, emg, sc, pf, enum or bimonotone)");
   Parameter_values params;
   for (const std::string& s : sets) params.set(s);
   params.require_used_by(pipeline, fit);
+  return params;
+}
+
+int run_partition_command(const std::string& path, const std::string& pipeline,
+                                 const std::vector<std::string>& sets, bool fit, const std::string& dir) {
+  using namespace quadpart;
+  using Clock = std::chrono::steady_clock;
+  const Parameter_values params = validate_partition_arguments(pipeline, sets, fit);
   if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir);
 
   auto t0 = Clock::now();
-  Polygon_soup soup = read_polygon_soup(path);
+  Input_mesh in = read_input_mesh(path, params, pipeline);
+  const Quad_mesh& m = in.mesh;
+  const Quad_mesh_report& input = in.report;
   auto t1 = Clock::now();
-  Quad_mesh_report input;
-  Quad_mesh m = make_quad_mesh(std::move(soup), &input);
   std::vector<double> theta = dihedral_angles(m);
-  Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params);
+  Progress_line line;
+  Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params, line);
   auto t2 = Clock::now();
   Patch_surfaces fitted;
   Deviation_report deviation;
@@ -221,7 +234,10 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     Fit_options fo;
     fo.method = method == "approximate" ? Fit_method::approximate : Fit_method::interpolate;
     fo.approximation.control_ratio = params.get_real("control_ratio", pipeline);
+    line.show("quadpart: fitting " + std::to_string(r.layout.num_patches()) + " patches ...");
+    fo.progress = [&line](const Progress_event& e) { line.show("quadpart: fitting: " + e.detail, false); };
     fitted = fit_bspline_patches(m, r.layout, fo);
+    line.show("quadpart: measuring the deviation ...");
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
     continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces);
   }
@@ -253,6 +269,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   report["annuli_split"] = L.annuli_split;
   report["boundary_t_junctions"] = L.boundary_t_junctions;
   report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
+  if (in.refinement != Refinement::none) report["refine"] = refinement_json(in);
   if (fit && !r.layout.checks.all()) {
     report["fit"] = {{"method", params.get("fit", pipeline)}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
@@ -274,6 +291,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   if (!r.reference.is_null()) report["reference"] = r.reference;
 
   make_directory(dir);
+  write_refinement(dir, in);
   write_patch_ids(dir + "/patch_id.txt", L.face_patch);
   write_patches_ply(dir + "/patches.ply", m, L.face_patch);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
@@ -285,6 +303,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   }
   write_json(dir + "/report.json", report);
 
+  line.clear();
   std::cout << path << ": pipeline " << pipeline << ", " << L.num_patches() << " patches, " << r.graph.num_paths()
             << " paths, " << L.t_junctions << " T-junctions, G_W = " << r.global_cost << ", "
             << feature_on_boundary << "/" << feature_total << " feature edges on patch boundaries, "

@@ -88,6 +88,8 @@ inline const std::vector<Parameter_spec>& parameter_table() {
        "control points per data point along each side (fit=approximate)"},
       {"features", "4.2.2.3 (user feature lines)", "file", K::path, "", {}, {"pf"}, 0, 0, {},
        "file of feature edges, one per line as two 0-based vertex indices"},
+      {"refine", "(input preparation)", "-", K::choice, "none", {}, {"all"}, 0, 0, {"none", "linear", "catmull_clark"},
+       "one refinement of a quad-dominant mesh into quads before partitioning (every n-gon into n quads)"},
   };
   return table;
 }

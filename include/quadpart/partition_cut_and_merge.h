@@ -133,10 +133,13 @@ inline Cut_and_merge_pipeline<> make_cut_and_merge_pipeline(const Cut_and_merge_
   return p;
 }
 
-//! Runs `enum` on a validated quad mesh.
+//! Runs `enum` on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees the
+//! stages and, with a `progress` member, every sub-mesh enumeration (progress.h).
 //! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
-inline Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {}) {
-  Pipeline_state s = make_cut_and_merge_pipeline(o).run(m);
+template <typename Visitor = Pipeline_visitor>
+Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {},
+                                                Visitor&& visitor = Visitor()) {
+  Pipeline_state s = make_cut_and_merge_pipeline(o).run(m, visitor);
   Cut_and_merge_state& c = s.cut_and_merge;
   Cut_and_merge_partition r;
   for (std::size_t k = 0; k < c.cut.sub_meshes.size(); ++k) {

@@ -122,10 +122,13 @@ inline Path_flipping_pipeline<> make_path_flipping_pipeline(const Path_flipping_
   return p;
 }
 
-//! Runs the `pf` pipeline on a validated quad mesh.
+//! Runs the `pf` pipeline on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees
+//! the stages and, with a `progress` member, every path-flipping operation (progress.h).
 //! \throws Invalid_input for a structured torus component (DESIGN.md); Invalid_parameter for bad options.
-inline Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {}) {
-  Pipeline_state s = make_path_flipping_pipeline(o).run(m);
+template <typename Visitor = Pipeline_visitor>
+Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {},
+                                                Visitor&& visitor = Visitor()) {
+  Pipeline_state s = make_path_flipping_pipeline(o).run(m, visitor);
   Path_flipping_partition r;
   r.graph = std::move(s.graph), r.layout = std::move(s.layout), r.theta = std::move(s.theta);
   r.feature_curves = std::move(s.feature_curves), r.feature_curves_dropped = s.feature_curves_dropped;

@@ -55,3 +55,13 @@ file(WRITE ${OUT}/bad_features.txt "0 1\n2 x\n")
 add_test(NAME cli_partition_pf_bad_features COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;pf\;--set\;features=${OUT}/bad_features.txt\;--out\;${OUT}/p -DEXPECT_RC=2
   -DEXPECT_TEXT=line\ 2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# Quad-dominant input (refine=linear / catmull_clark) with every pipeline; triangle meshes refused.
+add_test(NAME cli_partition_refine COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/refine
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/refine.cmake)
+# Collections: several meshes, --jobs, summaries, a bad file among them.
+add_test(NAME cli_partition_collection COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/collection
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/collection.cmake)
+# Progress: nothing when redirected, an updating line when forced.
+add_test(NAME cli_partition_progress COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DOUT=${OUT}/progress -P ${CMAKE_CURRENT_SOURCE_DIR}/progress.cmake)

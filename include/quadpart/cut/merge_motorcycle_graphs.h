@@ -43,6 +43,7 @@
 #include <quadpart/enumeration/motorcycle_graph_validity.h>
 #include <quadpart/exceptions.h>
 #include <quadpart/layout/patch_layout.h>
+#include <quadpart/progress.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 
 #include <algorithm>
@@ -60,6 +61,9 @@ struct Merge_options {
   Enumeration_options enumeration;
   //! Bound on the iterations (1 = PMG, then CMG sweeps).
   index_t max_iterations = 32;
+  //! Called after every sub-mesh enumeration (stage "enumeration"; `done` counts the
+  //! enumerations, `total` is the number of sub-meshes, `graphs` all graphs so far).
+  Progress_callback progress;
 };
 
 //! One enumeration of one sub-mesh (a cell of Table 4.1: mc#_k of iteration i#).
@@ -251,7 +255,19 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
       std::vector<index_t> in = desired_incoming(k);
       if (state[k].processed && in == state[k].incoming) continue;
       any = true;
-      if (!process(k, std::move(in), iteration)) {
+      const bool ok = process(k, std::move(in), iteration);
+      if (o.progress) {
+        Progress_event e;
+        e.stage = "enumeration";
+        e.done = res.enumerations.size();
+        e.total = static_cast<std::size_t>(num_parts);
+        e.graphs = res.graphs;
+        e.detail = (iteration == 1 ? "PMG" : "CMG iteration " + std::to_string(iteration)) + ", sub-mesh " +
+                   std::to_string(k + 1) + " of " + std::to_string(num_parts) + ", " + std::to_string(res.graphs) +
+                   " graphs";
+        o.progress(e);
+      }
+      if (!ok) {
         res.iterations = iteration;
         return res;
       }

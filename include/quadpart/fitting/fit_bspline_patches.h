@@ -7,6 +7,7 @@
 #define QUADPART_FITTING_FIT_BSPLINE_PATCHES_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/progress.h>
 #include <quadpart/fitting/approximate_patch.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
@@ -39,6 +40,8 @@ struct Fit_options {
   //! shared data points (two-stage blending makes a boundary curve depend on its side's
   //! data only), so the flag does not apply to them.
   bool share_boundaries = true;
+  //! Called after every fitted patch (stage "fitting"; `done` of `total` patches).
+  Progress_callback progress;
 };
 
 //! The surfaces, the grids they were fitted to (patch p ↔ surfaces[p]) and the sides
@@ -48,6 +51,18 @@ struct Patch_surfaces {
   std::vector<Bspline_surface> surfaces;
   std::vector<Shared_side> shared_sides;
 };
+
+namespace internal {
+inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t total) {
+  if (!o.progress) return;
+  Progress_event e;
+  e.stage = "fitting";
+  e.done = done;
+  e.total = total;
+  e.detail = std::to_string(done) + " of " + std::to_string(total) + " patches";
+  o.progress(e);
+}
+} // namespace internal
 
 //! Fits every patch of `layout`.
 //! \throws Invalid_input when a patch is not a structured grid (an invalid layout is
@@ -77,7 +92,10 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
   }
   out.shared_sides = find_shared_sides(out.grids);
   if (options.method == Fit_method::interpolate) {
-    for (const Point_grid& d : data) out.surfaces.push_back(interpolate_patch(d, options.interpolation));
+    for (const Point_grid& d : data) {
+      out.surfaces.push_back(interpolate_patch(d, options.interpolation));
+      internal::report_fitted(options, out.surfaces.size(), data.size());
+    }
     return out;
   }
   std::vector<Approximation_options> per_patch(data.size(), ao);
@@ -104,7 +122,10 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
       per_patch[sh.patch[1]].fixed_boundary[static_cast<int>(sh.side[1])] = std::move(curve);
     }
   }
-  for (std::size_t p = 0; p < data.size(); ++p) out.surfaces.push_back(approximate_patch(data[p], per_patch[p]));
+  for (std::size_t p = 0; p < data.size(); ++p) {
+    out.surfaces.push_back(approximate_patch(data[p], per_patch[p]));
+    internal::report_fitted(options, out.surfaces.size(), data.size());
+  }
   return out;
 }
 

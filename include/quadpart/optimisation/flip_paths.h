@@ -34,6 +34,7 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/optimisation/internal/path_set_editor.h>
+#include <quadpart/progress.h>
 
 #include <algorithm>
 #include <optional>
@@ -69,6 +70,9 @@ struct Path_flipping_options {
   //! (the default); false re-traces every operation every round and checks each
   //! candidate layout on the whole mesh. Both give the same graph (test/optimisation).
   bool incremental = true;
+  //! Called after every applied operation (stage "path_flipping"; `done` counts them,
+  //! `global_cost` is G_W after it).
+  Progress_callback progress;
 };
 
 //! Result of `flip_paths`.
@@ -280,6 +284,14 @@ Path_flipping_result flip_paths(const Quad_mesh& m, const std::vector<double>& t
     }
     if (!applied) break;
     ++res.operations;
+    if (o.progress) {
+      Progress_event e;
+      e.stage = "path_flipping";
+      e.done = res.operations;
+      e.global_cost = ed.global_cost();
+      e.detail = std::to_string(res.operations) + " operations, G_W " + std::to_string(e.global_cost);
+      o.progress(e);
+    }
   }
   res.final_cost = ed.global_cost();
   res.graph = ed.graph();

@@ -124,6 +124,7 @@ struct Motorcycle_graph_merge_stage {
     const double left = options.time_limit_s - std::chrono::duration<double>(Clock::now() - s.start).count();
     mo.enumeration.time_limit_s = left > 0 ? left : 1e-9;
     mo.max_iterations = options.max_iterations;
+    mo.progress = s.progress;
     c.merge = merge_motorcycle_graphs(*s.mesh, s.theta, c.particles, c.cut.vertex_sub_mesh,
                                       static_cast<index_t>(c.cut.sub_meshes.size()), mo);
     c.t_enum_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -156,7 +157,16 @@ struct Fallback_stage {
     const auto t0 = std::chrono::steady_clock::now();
     P p = pipeline;
     p.cost = s.cost;
-    Pipeline_state f = p.run(*s.mesh);
+    // The fallback's progress goes to the enclosing pipeline's visitor.
+    struct Forward {
+      const Progress_callback* to;
+      bool stage_started(const char*, const Pipeline_state&) { return true; }
+      void stage_finished(const Stage_record&, const Pipeline_state&) {}
+      void progress(const Progress_event& e) {
+        if (*to) (*to)(e);
+      }
+    };
+    Pipeline_state f = p.run(*s.mesh, Forward{&s.progress});
     s.cut_and_merge.fallback = fallback_name;
     s.cut_and_merge.reason = std::move(s.failure);
     s.failure.clear();

@@ -38,7 +38,9 @@ struct Patch_fitting_stage {
       return;
     }
     Fitting_state& f = s.fitting;
-    f.patches = fit_bspline_patches(*s.mesh, s.layout, options);
+    Fit_options o = options;
+    o.progress = s.progress;
+    f.patches = fit_bspline_patches(*s.mesh, s.layout, o);
     f.deviation = compute_deviation(*s.mesh, f.patches.grids, f.patches.surfaces);
     f.continuity = measure_patch_continuity(*s.mesh, s.layout, f.patches.grids, f.patches.surfaces);
     f.fitted = true;

@@ -82,6 +82,7 @@ struct Path_flipping_stage {
     po.search = options.search;
     po.seed = options.seed;
     po.right_hand_rule = options.right_hand_rule;
+    po.progress = s.progress;
     Path_flipping_result pr = with_tracing_speed(
         s, [&](const auto& speed) { return flip_paths(*s.mesh, s.theta, speed, std::move(s.graph), po); });
     s.pf_operations = pr.operations;

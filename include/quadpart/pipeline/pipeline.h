@@ -23,6 +23,7 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/pipeline/pipeline_state.h>
+#include <quadpart/progress.h>
 
 #include <CGAL/Default.h>
 #include <boost/property_map/property_map.hpp>
@@ -44,7 +45,9 @@ namespace quadpart {
 using CGAL::Default;
 
 //! Visitor of a pipeline run (the default does nothing): `stage_started` may return
-//! false to stop before the stage (`Pipeline_state::stopped_before` names it).
+//! false to stop before the stage (`Pipeline_state::stopped_before` names it). A visitor
+//! may also have `void progress(const Progress_event&)` (progress.h): it then receives
+//! the progress of the stages that run long (enumeration, path flipping).
 struct Pipeline_visitor {
   bool stage_started(const char* /*name*/, const Pipeline_state& /*state*/) { return true; }
   void stage_finished(const Stage_record& /*record*/, const Pipeline_state& /*state*/) {}
@@ -64,6 +67,12 @@ struct is_pipeline_stage<
                    decltype(std::declval<const S&>().run(std::declval<Pipeline_state&>(),
                                                          std::declval<Stage_record&>()))>>
     : std::is_copy_constructible<S> {};
+
+template <typename V, typename = void>
+struct has_progress : std::false_type {};
+template <typename V>
+struct has_progress<V, std::void_t<decltype(std::declval<V&>().progress(std::declval<const Progress_event&>()))>>
+    : std::true_type {};
 
 template <typename T, typename... Ts>
 constexpr std::size_t index_of() {
@@ -149,7 +158,10 @@ public:
     state.start = std::chrono::steady_clock::now();
     state.cost = cost;
     state.theta = dihedral_angles(m);
+    if constexpr (internal::has_progress<std::remove_reference_t<Visitor>>::value)
+      state.progress = [&visitor](const Progress_event& e) { visitor.progress(e); };
     run_from<0>(state, visitor);
+    state.progress = nullptr;  // the visitor may not outlive the run
     return state;
   }
 

@@ -20,6 +20,7 @@
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/optimisation/extract_feature_curves.h>
+#include <quadpart/progress.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 #include <quadpart/tracing/speed_policies.h>
 
@@ -115,6 +116,9 @@ struct Pipeline_state {
   std::string failure;
   std::string stopped_before;                      //!< the stage a visitor stopped before, if any
   std::vector<Stage_record> stages;
+  //! Set by `Pipeline::run` when its visitor has `progress(const Progress_event&)`
+  //! (progress.h); stages that run long report through it. Empty otherwise.
+  Progress_callback progress;
 
   const Quad_topology& topology() const { return mesh->topology; }
 };

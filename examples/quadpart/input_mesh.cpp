@@ -1,0 +1,100 @@
+// The input of `quadpart partition`: read, refined when asked, validated.
+#include "input_mesh.h"
+
+#include <quadpart/exceptions.h>
+#include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/read_polygon_soup.h>
+#include <quadpart/io/write_polygon_soup.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <string>
+
+namespace cli {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+Input_mesh read_input_mesh(const std::string& path, const quadpart::Parameter_values& params,
+                           const std::string& pipeline) {
+  using namespace quadpart;
+  Input_mesh in;
+  const std::string mode = params.get("refine", pipeline);
+  in.refinement = refinement_from_string(mode);
+  auto t0 = std::chrono::steady_clock::now();
+  Polygon_soup soup = read_polygon_soup(path);
+  in.read_ms = ms_since(t0);
+  in.file_vertices = soup.points.size();
+  in.file_faces = soup.polygons.size();
+  in.file_non_quads = count_non_quad_faces(soup);
+  auto named = [&](const std::string& why) { return "'" + path + "': " + why; };
+
+  if (in.file_non_quads > 0) {
+    try {
+      require_quad_dominant(soup);
+    } catch (const Invalid_input& e) {
+      throw Invalid_input(named(e.what()));
+    }
+  }
+  if (in.refinement == Refinement::none) {
+    if (in.file_non_quads > 0) {
+      for (std::size_t f = 0; f < soup.polygons.size(); ++f)
+        if (soup.polygons[f].size() != 4)
+          throw Invalid_input(named("face " + std::to_string(f) + " has " + std::to_string(soup.polygons[f].size()) +
+                                    " vertices, not 4 (" + std::to_string(in.file_non_quads) +
+                                    " faces are not quads); for a quad-dominant mesh use --set refine=linear "
+                                    "(or refine=catmull_clark), which splits every face into quads first"));
+    }
+    in.mesh = make_quad_mesh(std::move(soup), &in.report);
+    return in;
+  }
+
+  t0 = std::chrono::steady_clock::now();
+  Refined_polygon_soup r;
+  try {
+    r = refine_polygon_soup(soup, in.refinement);
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(named(e.what()));
+  }
+  in.refine_ms = ms_since(t0);
+  in.refined = r.soup;
+  in.input_face = std::move(r.input_face);
+  try {
+    in.mesh = make_quad_mesh(std::move(r.soup), &in.report);
+  } catch (const Invalid_input& e) {
+    // Refined faces and new vertices are named in the file's terms where possible.
+    std::string why = e.what();
+    if (why.rfind("face ", 0) == 0) {
+      const long f = std::strtol(why.c_str() + 5, nullptr, 10);
+      if (f >= 0 && static_cast<std::size_t>(f) < in.input_face.size())
+        why += " (refined face " + std::to_string(f) + " lies in face " + std::to_string(in.input_face[f]) +
+               " of the file)";
+    }
+    throw Invalid_input(named("after refine=" + mode + ": " + why));
+  }
+  return in;
+}
+
+void write_refinement(const std::string& dir, const Input_mesh& in) {
+  if (in.refinement == quadpart::Refinement::none) return;
+  quadpart::write_obj(dir + "/refined.obj", in.refined);
+  quadpart::internal::write_file_atomically(dir + "/refined_faces.txt", [&](std::ostream& out) {
+    for (quadpart::index_t f : in.input_face) out << f << '\n';
+  });
+}
+
+nlohmann::ordered_json refinement_json(const Input_mesh& in) {
+  if (in.refinement == quadpart::Refinement::none) return nullptr;
+  return {{"method", in.refinement == quadpart::Refinement::linear ? "linear" : "catmull_clark"},
+          {"file_vertices", in.file_vertices},
+          {"file_faces", in.file_faces},
+          {"file_non_quad_faces", in.file_non_quads},
+          {"refined_vertices", in.refined.points.size()},
+          {"refined_faces", in.refined.polygons.size()},
+          {"ms", in.refine_ms}};
+}
+
+} // namespace cli
