@@ -3,7 +3,7 @@
 # others succeed and the command exits 2; a name collision gets name-2; the outputs are
 # those of one-mesh runs whatever --jobs is.
 file(REMOVE_RECURSE ${OUT})
-file(MAKE_DIRECTORY ${OUT}/in ${OUT}/other)
+file(MAKE_DIRECTORY ${OUT}/in/other)
 foreach(spec "box;a.obj" "lshape;b.off" "cross;c.ply" "grid;other/a.off")
   list(GET spec 0 shape)
   list(GET spec 1 name)
