@@ -54,7 +54,7 @@ std::vector<std::pair<Polygon_soup, Polygon_soup>> quad_and_dominant() {
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(mesh)
-BOOST_AUTO_TEST_SUITE(refine_polygon_soup)
+BOOST_AUTO_TEST_SUITE(quad_dominant_input)
 
 BOOST_AUTO_TEST_CASE(generator_makes_triangles_and_planar_hexagons) {
   for (const auto& qd : quad_and_dominant()) {
@@ -71,7 +71,7 @@ BOOST_AUTO_TEST_CASE(generator_makes_triangles_and_planar_hexagons) {
     BOOST_TEST(count_edges(d) == count_edges(qd.first) + h.at(3) / 2 - h.at(6));
     const Quad_mesh_report r = check_quad_mesh(d);
     BOOST_TEST(!r.valid);
-    BOOST_TEST(r.problem == Input_problem::non_quad_face);
+    BOOST_TEST((r.problem == Input_problem::non_quad_face));
   }
 }
 
