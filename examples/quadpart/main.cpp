@@ -170,6 +170,13 @@ int run_base_complex(const std::string& path, const std::string& dir) {
 int run_generate(const std::string& shape, const std::string& file, int k) {
   Polygon_soup soup = cli::generate_shape(shape, k);
   cli::write_off(file, soup);
+  std::size_t non_quads = 0;
+  for (const auto& poly : soup.polygons) non_quads += poly.size() != 4 ? 1 : 0;
+  if (non_quads > 0) {  // quad_dominant: valences of a quad mesh do not apply
+    std::cout << "wrote " << file << ": " << soup.points.size() << " vertices, " << soup.polygons.size() << " faces ("
+              << non_quads << " not quads: partition it with --set refine=linear or refine=catmull_clark)\n";
+    return 0;
+  }
   Quad_mesh_report r = check_quad_mesh(soup);
   std::cout << "wrote " << file << ": " << r.vertices << " vertices, " << r.faces << " faces, "
             << r.extraordinary_vertices << " extraordinary vertices\n";
