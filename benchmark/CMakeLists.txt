@@ -37,3 +37,9 @@ target_compile_definitions(bench_bimonotone_pci PRIVATE QUADPART_DATA_DIR="${QUA
 add_executable(bench_cut_and_merge bench_cut_and_merge.cpp)
 target_link_libraries(bench_cut_and_merge PRIVATE quadpart::quadpart)
 target_compile_definitions(bench_cut_and_merge PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")
+
+# The command-line tool's phases at scale (read, partition, write, peak memory) on a
+# generated 10^6-face box, with the tool's own layout.json writer.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(bench_outputs_at_scale bench_outputs_at_scale.cpp)
+target_link_libraries(bench_outputs_at_scale PRIVATE quadpart::quadpart nlohmann_json::nlohmann_json)

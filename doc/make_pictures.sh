@@ -10,11 +10,70 @@ tool=build/bin/quadpart
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-render() {  # render PLY PNG [LABEL]
-  xvfb-run -a f3d --output="$2" --edges --cells --scalars=RGB --comp=-2 --bg-color=1,1,1 \
-    --camera-azimuth-angle=40 --camera-elevation-angle=30 --resolution=640,520 "$1" >/dev/null 2>&1
-  if [ -n "${3:-}" ]; then
-    convert "$2" -gravity North -pointsize 22 -annotate +0+8 "$3" "$2"
+# scene PATCHES.PLY LAYOUT.OBJ OUT.PLY: the patch-coloured mesh, every patch boundary
+# of layout.obj as a black square tube (radius 0.4% of the bounding-box diagonal) and,
+# on coarse meshes (fewer than 2500 faces), every mesh edge as a thin grey one. f3d 1.3
+# draws one file, and its --edges would draw every edge of a dense mesh in black.
+# patches.ply is binary little-endian (x y z double; uchar/int face list, uchar rgb,
+# int patch), as the tool writes it.
+scene() {
+  python3 - "$1" "$2" "$3" <<'PY'
+import math, struct, sys
+ply, obj, out = sys.argv[1:4]
+data = open(ply, 'rb').read()
+end = data.index(b'end_header\n') + len(b'end_header\n')
+header = data[:end].decode().split('\n')
+assert 'format binary_little_endian 1.0' in header, 'patches.ply must be binary'
+nv = int(next(l for l in header if l.startswith('element vertex')).split()[2])
+nf = int(next(l for l in header if l.startswith('element face')).split()[2])
+vs = [struct.unpack_from('<3d', data, end + 24 * i) for i in range(nv)]
+fs, at = [], end + 24 * nv
+for _ in range(nf):
+    n, a, b, c, d, r, g, bl, _p = struct.unpack_from('<B4i3Bi', data, at); at += 24
+    fs.append(((a, b, c, d), (r, g, bl)))
+lo = [min(p[k] for p in vs) for k in range(3)]; hi = [max(p[k] for p in vs) for k in range(3)]
+diag = math.dist(lo, hi)
+def tube(p, q, rad, colour):
+    t = [q[k] - p[k] for k in range(3)]; n = math.sqrt(sum(x * x for x in t)) or 1.0; t = [x / n for x in t]
+    a = (1, 0, 0) if abs(t[0]) < 0.9 else (0, 1, 0)
+    u = [t[1]*a[2]-t[2]*a[1], t[2]*a[0]-t[0]*a[2], t[0]*a[1]-t[1]*a[0]]; n = math.sqrt(sum(x * x for x in u)); u = [x / n for x in u]
+    v = [t[1]*u[2]-t[2]*u[1], t[2]*u[0]-t[0]*u[2], t[0]*u[1]-t[1]*u[0]]
+    base = len(vs)
+    for e, s in ((p, -1), (q, 1)):
+        for su, sv in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+            vs.append(tuple(e[k] + rad * (s * t[k] + su * u[k] + sv * v[k]) for k in range(3)))
+    for k in range(4):
+        k1 = (k + 1) % 4
+        fs.append(((base + k, base + k1, base + 4 + k1, base + 4 + k), colour))
+    fs.append(((base + 3, base + 2, base + 1, base), colour)); fs.append(((base + 4, base + 5, base + 6, base + 7), colour))
+if nf < 2500:
+    edges = sorted({tuple(sorted((q[k], q[(k + 1) % 4]))) for q, _ in fs[:nf] for k in range(4)})
+    for i, j in edges: tube(vs[i], vs[j], 0.0007 * diag, (90, 90, 90))
+ov = []
+for l in open(obj):
+    w = l.split()
+    if w and w[0] == 'v': ov.append(tuple(map(float, w[1:4])))
+    elif w and w[0] == 'l':
+        chain = [int(i) - 1 for i in w[1:]]
+        for i, j in zip(chain, chain[1:]): tube(ov[i], ov[j], 0.004 * diag, (15, 15, 15))
+with open(out, 'wb') as f:
+    f.write((f'ply\nformat binary_little_endian 1.0\nelement vertex {len(vs)}\nproperty double x\nproperty double y\n'
+             f'property double z\nelement face {len(fs)}\nproperty list uchar int vertex_indices\nproperty uchar red\n'
+             'property uchar green\nproperty uchar blue\nend_header\n').encode())
+    f.write(b''.join(struct.pack('<3d', *p) for p in vs))
+    f.write(b''.join(struct.pack('<B4i3B', 4, *q, *c) for q, c in fs))
+PY
+}
+
+# render PATCHES.PLY LAYOUT.OBJ PNG [LABEL]: the scene above, shaded, face colours as
+# written (--comp=-2: direct RGB), anti-aliased.
+render() {
+  local scene_ply="${3%.png}_scene.ply"
+  scene "$1" "$2" "$scene_ply"
+  xvfb-run -a f3d --output="$3" --cells --scalars=RGB --comp=-2 --bg-color=1,1,1 --fxaa --camera-view-angle=24 \
+    --camera-azimuth-angle=40 --camera-elevation-angle=30 --resolution=640,520 "$scene_ply" >/dev/null 2>&1
+  if [ -n "${4:-}" ]; then
+    convert "$3" -gravity North -pointsize 22 -annotate +0+8 "$4" "$3"
   fi
 }
 
@@ -25,10 +84,10 @@ side_by_side() {  # side_by_side MESH OUT.png PIPELINE...
   for p in "$@"; do
     "$tool" partition "$mesh" --pipeline "$p" --out "$work/$name-$p" >/dev/null
     local g; g=$(python3 -c "import json;r=json.load(open('$work/$name-$p/report.json'));print(f\"{r['patches']} partitions\" if r['pipeline']=='bimonotone' else f\"{r['patches']} patches, G_W {r['global_cost']:.1f}\")")
-    render "$work/$name-$p/patches.ply" "$work/$name-$p.png" "$name: $p ($g)"
+    render "$work/$name-$p/patches.ply" "$work/$name-$p/layout.obj" "$work/$name-$p.png" "$name: $p ($g)"
     pngs+=("$work/$name-$p.png")
   done
-  convert "${pngs[@]}" +append "$out"
+  convert "${pngs[@]}" +append -strip -colors 256 "$out"
   echo "wrote $out"
 }
 

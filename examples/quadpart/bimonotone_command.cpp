@@ -5,6 +5,7 @@
 // the report's keys read for partitions that are not a×b grids.
 #include "cli.h"
 #include "cli_common.h"
+#include "write_layout_json.h"
 
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
 #include <quadpart/io/internal/atomic_file.h>
@@ -75,33 +76,35 @@ static std::vector<quadpart::index_t> bimonotone_partition_corners(const quadpar
   return corners;
 }
 
-static nlohmann::ordered_json bimonotone_layout_json(const quadpart::Quad_mesh& m, const quadpart::Bimonotone_layout& L) {
-  nlohmann::ordered_json partitions = nlohmann::ordered_json::array();
-  for (std::size_t p = 0; p < L.partitions.size(); ++p) {
-    const quadpart::Bimonotone_partition& P = L.partitions[p];
-    nlohmann::ordered_json faces = nlohmann::ordered_json::array();
-    for (std::size_t k = 0; k < P.faces.size(); ++k) faces.push_back({P.faces[k], P.face_i[k], P.face_j[k]});
-    partitions.push_back({{"id", p},
-                          {"structured", false},
-                          {"bimonotone", true},
-                          {"planar", P.planar},
-                          {"a", P.width},
-                          {"b", P.height},
-                          {"corners", bimonotone_partition_corners(m, P)},
-                          {"faces", faces}});
-  }
-  nlohmann::ordered_json j;
-  j["schema_version"] = 1;
-  j["face_fields"] = {"face", "i", "j"};
-  j["corner_order"] = "grid points where the partition boundary turns, sorted by (j, i)";
-  j["size"] = "a x b is the extent of the partition's grid; its faces fill one segment of every row and column";
-  j["patches"] = partitions;
-  return j;
+//! layout.json of the bi-monotone pipeline (doc/command_line.md), compact and streamed.
+static void write_bimonotone_layout_json(const std::string& path, const quadpart::Quad_mesh& m,
+                                         const quadpart::Bimonotone_layout& L) {
+  quadpart::internal::write_file_atomically(path, [&](std::ostream& out) {
+    Compact_json_writer w(out);
+    w.raw("{\"schema_version\":1,\"face_fields\":[\"face\",\"i\",\"j\"],\"corner_order\":")
+        .string("grid points where the partition boundary turns, sorted by (j, i)")
+        .raw(",\"size\":")
+        .string("a x b is the extent of the partition's grid; its faces fill one segment of every row and column")
+        .raw(",\"patches\":[");
+    for (std::size_t p = 0; p < L.partitions.size(); ++p) {
+      const quadpart::Bimonotone_partition& P = L.partitions[p];
+      w.raw(p ? ",{\"id\":" : "{\"id\":").number(p).raw(",\"structured\":false,\"bimonotone\":true,\"planar\":");
+      w.boolean(P.planar).raw(",\"a\":").number(P.width).raw(",\"b\":").number(P.height).raw(",\"corners\":[");
+      const std::vector<quadpart::index_t> corners = bimonotone_partition_corners(m, P);
+      for (std::size_t c = 0; c < corners.size(); ++c) w.raw(c ? "," : "").number(corners[c]);
+      w.raw("],\"faces\":[");
+      for (std::size_t k = 0; k < P.faces.size(); ++k)
+        w.raw(k ? ",[" : "[").number(P.faces[k]).raw(",").number(P.face_i[k]).raw(",").number(P.face_j[k]).raw("]");
+      w.raw("]}");
+    }
+    w.raw("]}\n");
+    w.flush();
+  });
 }
 
 //! Runs the pipeline and writes DIR; returns the exit code (0 valid, 1 invalid layout).
 int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
-                                  const std::string& dir) {
+                                  const std::string& dir, bool ascii) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
   using ordered_json = nlohmann::ordered_json;
@@ -189,9 +192,10 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
 
   make_directory(dir);
   write_patch_ids(dir + "/patch_id.txt", L.face_partition);
-  write_patches_ply(dir + "/patches.ply", m, L.face_partition);
+  write_patches_ply(dir + "/patches.ply", m, L.face_partition,
+                    ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_partition_boundary);
-  write_json(dir + "/layout.json", bimonotone_layout_json(m, L));
+  write_bimonotone_layout_json(dir + "/layout.json", m, L);
   if (fit && !fitted.surfaces.empty()) {
     write_iges(dir + "/surfaces.igs", fitted.surfaces, fitted.trims);
     write_step(dir + "/surfaces.step", fitted.surfaces, fitted.trims);

@@ -11,12 +11,13 @@ namespace cli {
 
 //! `quadpart partition MESH --pipeline NAME ...`: runs the pipeline, writes DIR and
 //! returns the exit code (0 valid layout, 1 invalid; errors are thrown).
+//! `ascii`: patches.ply in ASCII instead of binary little-endian.
 int run_partition_command(const std::string& path, const std::string& pipeline, const std::vector<std::string>& sets,
-                          bool fit, const std::string& dir);
+                          bool fit, const std::string& dir, bool ascii = false);
 
 //! The bi-monotone pipeline of `quadpart partition` (thesis ch. 3).
 int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
-                           const std::string& dir);
+                           const std::string& dir, bool ascii = false);
 
 } // namespace cli
 

@@ -16,6 +16,7 @@ namespace cli {
 
 void make_directory(const std::string& dir);
 
+//! An indented JSON file (report.json, base_complex.json).
 void write_json(const std::string& path, const nlohmann::ordered_json& j);
 
 //! report.json `input` (doc/command_line.md), shared by every pipeline.

@@ -121,7 +121,7 @@ struct Base_complex_summary {
   std::size_t separatrices, junctions, patches, truncated, to_boundary;
 };
 
-Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& dir, ordered_json& out) {
+Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& dir, ordered_json& out, bool ascii) {
   const Quad_topology& t = m.topology;
   auto t0 = Clock::now();
   Base_complex bc = compute_base_complex(m);
@@ -136,7 +136,8 @@ Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& d
     chains.push_back(std::move(c));
   }
   cli::make_directory(dir);
-  write_patches_ply(dir + "/base_complex.ply", m, bc.face_patch);
+  write_patches_ply(dir + "/base_complex.ply", m, bc.face_patch,
+                    ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
   write_polylines_obj(dir + "/separatrices.obj", m, chains);
   out["separatrices"] = s.separatrices;
   out["ordinary_junctions"] = s.junctions;
@@ -148,7 +149,7 @@ Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& d
   return s;
 }
 
-int run_base_complex(const std::string& path, const std::string& dir) {
+int run_base_complex(const std::string& path, const std::string& dir, bool ascii = false) {
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
   double read_ms = ms_since(t0);
@@ -160,7 +161,7 @@ int run_base_complex(const std::string& path, const std::string& dir) {
                 {"extraordinary_vertices", r.extraordinary_vertices}, {"boundary_loops", r.boundary_loops},
                 {"genus", r.genus}};
   j["read_ms"] = read_ms;
-  Base_complex_summary s = write_base_complex(m, dir, j);
+  Base_complex_summary s = write_base_complex(m, dir, j, ascii);
   std::cout << path << ": " << s.separatrices << " separatrices, " << s.junctions << " ordinary junctions, "
             << s.patches << " base-complex patches; wrote " << dir << "/{base_complex.ply,separatrices.obj,base_complex.json}\n";
   return 0;
@@ -197,7 +198,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string mesh, out, pipeline, shape, file;
-  bool json = false, fit = false;
+  bool json = false, fit = false, ascii = false;
   int k = 0;
   std::vector<std::string> sets;
 
@@ -208,6 +209,7 @@ int main(int argc, char** argv) {
   auto* bc = app.add_subcommand("base-complex", "trace the base complex (thesis 4.3.1) and write it");
   bc->add_option("MESH", mesh, "OFF, OBJ or PLY file")->required();
   bc->add_option("--out", out, "output folder")->required();
+  bc->add_flag("--ascii", ascii, "write base_complex.ply as ASCII (default: binary little-endian)");
 
   auto* gen = app.add_subcommand("generate", "write a generated quad mesh (box, grid, torus, lshape, cross, sample)");
   gen->add_option("SHAPE", shape, "shape name")->required();
@@ -222,6 +224,7 @@ int main(int argc, char** argv) {
   part->add_option("--pipeline", pipeline, "mcg, emg, sc, pf, enum or bimonotone")->required();
   part->add_option("--set", sets, "key=value (see the parameter table in the manual)");
   part->add_flag("--fit", fit, "fit B-spline surfaces to the patches");
+  part->add_flag("--ascii", ascii, "write patches.ply as ASCII (default: binary little-endian)");
   part->add_option("--out", out, "output folder")->required();
 
   try {
@@ -233,10 +236,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*check) return run_check(mesh, json);
-    if (*bc) return run_base_complex(mesh, out);
+    if (*bc) return run_base_complex(mesh, out, ascii);
     if (*gen) return run_generate(shape, file, k);
     if (*demo) return run_demo(out);
-    if (*part) return cli::run_partition_command(mesh, pipeline, sets, fit, out);
+    if (*part) return cli::run_partition_command(mesh, pipeline, sets, fit, out, ascii);
   } catch (const Invalid_input& e) {
     std::cerr << "quadpart: invalid input: " << e.what() << std::endl;
     return 2;

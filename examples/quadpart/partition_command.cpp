@@ -2,11 +2,13 @@
 // patches.ply, layout.obj and layout.json (doc/command_line.md).
 #include "cli.h"
 #include "cli_common.h"
+#include "write_layout_json.h"
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/write_deviation_ply.h>
 #include <quadpart/io/write_iges.h>
@@ -48,8 +50,10 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-//! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs").
-static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
+//! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs"), enum and
+//! pf. `theta` (θ(e), empty on entry) is computed only when needed first, so that it
+//! is not held through the pipelines that compute their own (peak memory at scale).
+static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, std::vector<double>& theta,
                                                 const std::string& pipeline, const quadpart::Parameter_values& params) {
   using namespace quadpart;
   Partition_result r;
@@ -58,6 +62,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   } else if (pipeline == "emg") {
     r.graph = trace_motorcycle_graph(m, {}, Constant_speed{}, Crease_branching(params.get_real("crease_angle", pipeline)));
   } else if (pipeline == "sc") {
+    theta = dihedral_angles(m);
     r.graph = trace_motorcycle_graph(m, {}, Speed_control(theta, params.get_real("gamma", pipeline)));
   } else if (pipeline == "enum") {
     // Cut-and-merge enumeration (thesis 4.3): feature-curve particles, mesh cut until
@@ -155,6 +160,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     r.reference = {{"mcg", {{"global_cost", pf.reference_cost}, {"patches", pf.reference_patches},
                             {"paths", pf.reference_paths}}}};
     Path_cost_parameters cost{o.alpha, o.epsilon};
+    theta = dihedral_angles(m);
     r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
     return r;
   } else {
@@ -162,6 +168,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   }
   if (!r.has_layout) r.layout = compute_patch_layout(m, r.graph);
   Path_cost_parameters cost{params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
+  if (theta.empty()) theta = dihedral_angles(m);
   r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
   r.stages.push_back({{"name", "tracing"},
                       {"global_cost", r.global_cost},
@@ -170,30 +177,8 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   return r;
 }
 
-static ordered_json layout_json(const quadpart::Patch_layout& L) {
-  ordered_json patches = ordered_json::array();
-  for (std::size_t p = 0; p < L.patches.size(); ++p) {
-    const quadpart::Patch& P = L.patches[p];
-    ordered_json faces = ordered_json::array();
-    for (quadpart::index_t f : P.faces) faces.push_back({f, L.face_i[f], L.face_j[f]});
-    patches.push_back({{"id", p},
-                       {"structured", P.structured},
-                       {"a", P.a},
-                       {"b", P.b},
-                       {"corners", {P.corners[0], P.corners[1], P.corners[2], P.corners[3]}},
-                       {"from_annulus", P.from_annulus},
-                       {"faces", faces}});
-  }
-  ordered_json j;
-  j["schema_version"] = 1;
-  j["face_fields"] = {"face", "i", "j"};
-  j["corner_order"] = "grid points (0,0), (a,0), (a,b), (0,b)";
-  j["patches"] = patches;
-  return j;
-}
-
 int run_partition_command(const std::string& path, const std::string& pipeline,
-                                 const std::vector<std::string>& sets, bool fit, const std::string& dir) {
+                                 const std::vector<std::string>& sets, bool fit, const std::string& dir, bool ascii) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
   const auto& names = pipeline_names();
@@ -202,15 +187,16 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Parameter_values params;
   for (const std::string& s : sets) params.set(s);
   params.require_used_by(pipeline, fit);
-  if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir);
+  if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir, ascii);
 
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
   auto t1 = Clock::now();
   Quad_mesh_report input;
   Quad_mesh m = make_quad_mesh(std::move(soup), &input);
-  std::vector<double> theta = dihedral_angles(m);
+  std::vector<double> theta;
   Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params);
+  if (theta.empty()) theta = dihedral_angles(m);
   auto t2 = Clock::now();
   Patch_surfaces fitted;
   Deviation_report deviation;
@@ -275,9 +261,9 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
 
   make_directory(dir);
   write_patch_ids(dir + "/patch_id.txt", L.face_patch);
-  write_patches_ply(dir + "/patches.ply", m, L.face_patch);
+  write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
-  write_json(dir + "/layout.json", layout_json(L));
+  write_layout_json(dir + "/layout.json", L);
   if (fit && !fitted.surfaces.empty()) {
     write_iges(dir + "/surfaces.igs", fitted.surfaces);
     write_step(dir + "/surfaces.step", fitted.surfaces);

@@ -1,15 +1,19 @@
 //! \file io/write_patch_layout.h
-//! Writers for partitions of a quad mesh: `write_patches_ply` (the mesh, one colour
-//! per patch) and `write_polylines_obj` (patch boundaries or separatrices as OBJ
-//! polylines). Files are written atomically (temporary name, then rename).
+//! Writers for partitions of a quad mesh: `write_patches_ply` (the mesh, faces
+//! coloured so that neighbouring patches differ, binary or ASCII) and
+//! `write_polylines_obj` (patch boundaries or separatrices as OBJ polylines, with only
+//! the vertices they use). Files are written atomically (temporary name, then rename).
 #ifndef QUADPART_IO_WRITE_PATCH_LAYOUT_H
 #define QUADPART_IO_WRITE_PATCH_LAYOUT_H
 
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/layout/colour_patches.h>
 #include <quadpart/mesh/quad_topology.h>
 
-#include <cmath>
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <cstring>
 #include <iomanip>
 #include <limits>
 #include <ostream>
@@ -18,56 +22,108 @@
 
 namespace quadpart {
 
-//! A well-spread, deterministic colour for patch `id` (golden-ratio hue steps).
-inline void patch_colour(index_t id, unsigned char rgb[3]) {
-  double h = std::fmod(0.137 + 0.618033988749895 * static_cast<double>(id), 1.0) * 6.0;
-  const double s = 0.65, v = 0.95;
-  int i = static_cast<int>(h);
-  double f = h - i, p = v * (1 - s), q = v * (1 - s * f), u = v * (1 - s * (1 - f));
-  double r, g, b;
-  switch (i % 6) {
-    case 0: r = v; g = u; b = p; break;
-    case 1: r = q; g = v; b = p; break;
-    case 2: r = p; g = v; b = u; break;
-    case 3: r = p; g = q; b = v; break;
-    case 4: r = u; g = p; b = v; break;
-    default: r = v; g = p; b = q; break;
-  }
-  rgb[0] = static_cast<unsigned char>(r * 255 + 0.5);
-  rgb[1] = static_cast<unsigned char>(g * 255 + 0.5);
-  rgb[2] = static_cast<unsigned char>(b * 255 + 0.5);
+//! Encoding of `write_patches_ply`'s file.
+enum class Ply_format { binary_little_endian, ascii };
+
+namespace internal {
+
+//! Appends the little-endian bytes of a trivially copyable value (any host byte order).
+template <typename T>
+void append_little_endian(std::string& buffer, T value) {
+  unsigned char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  const std::uint16_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  if (first == 0) std::reverse(bytes, bytes + sizeof(T));  // big-endian host
+  buffer.append(reinterpret_cast<const char*>(bytes), sizeof(T));
 }
 
-//! ASCII PLY of the mesh with a per-face colour from `face_patch` (null_index: grey).
-inline void write_patches_ply(const std::string& path, const Quad_mesh& m, const std::vector<index_t>& face_patch) {
-  internal::write_file_atomically(path, [&](std::ostream& out) {
-    const Quad_topology& t = m.topology;
-    out << "ply\nformat ascii 1.0\ncomment quadpart patch layout\n"
-        << "element vertex " << m.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
-        << "element face " << t.num_faces() << "\nproperty list uchar int vertex_indices\n"
-        << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int patch\nend_header\n";
-    out << std::setprecision(std::numeric_limits<double>::max_digits10);
-    for (const Vec3& p : m.points) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
-    for (index_t f = 0; f < t.num_faces(); ++f) {
-      unsigned char c[3] = {160, 160, 160};
-      if (face_patch[f] != null_index) patch_colour(face_patch[f], c);
-      out << 4;
-      for (int k = 0; k < 4; ++k) out << ' ' << t.face_vertex(f, k);
-      out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << ' ' << face_patch[f] << '\n';
-    }
-  });
+} // namespace internal
+
+//! PLY of the mesh with a per-face colour and a `patch` property from `face_patch`
+//! (null_index: grey, patch -1). The colours are a proper colouring of the patch
+//! adjacency graph (layout/colour_patches.h): patches that share an edge differ.
+//! Binary little-endian by default (24 bytes per vertex and per face), or ASCII.
+//! \pre face_patch has one entry per face of `m`.
+inline void write_patches_ply(const std::string& path, const Quad_mesh& m, const std::vector<index_t>& face_patch,
+                              Ply_format format = Ply_format::binary_little_endian) {
+  const Quad_topology& t = m.topology;
+  index_t num_patches = 0;
+  for (index_t p : face_patch) num_patches = std::max(num_patches, p + 1);
+  const std::vector<int> colour = colour_patches(t, face_patch, num_patches);
+  const bool binary = format == Ply_format::binary_little_endian;
+  internal::write_file_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment quadpart patch layout\n"
+            << "element vertex " << m.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
+            << "element face " << t.num_faces() << "\nproperty list uchar int vertex_indices\n"
+            << "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int patch\nend_header\n";
+        auto face_colour = [&](index_t f) {
+          const index_t p = face_patch[f];
+          return p == null_index ? std::array<unsigned char, 3>{160, 160, 160} : patch_palette_colour(colour[p]);
+        };
+        if (!binary) {
+          out << std::setprecision(std::numeric_limits<double>::max_digits10);
+          for (const Vec3& p : m.points) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
+          for (index_t f = 0; f < t.num_faces(); ++f) {
+            const std::array<unsigned char, 3> c = face_colour(f);
+            out << 4;
+            for (int k = 0; k < 4; ++k) out << ' ' << t.face_vertex(f, k);
+            out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << ' ' << face_patch[f] << '\n';
+          }
+          return;
+        }
+        std::string buffer;
+        const std::size_t chunk = std::size_t(1) << 20;
+        buffer.reserve(chunk + 64);
+        auto flush_if_full = [&] {
+          if (buffer.size() >= chunk) out.write(buffer.data(), static_cast<std::streamsize>(buffer.size())), buffer.clear();
+        };
+        for (const Vec3& p : m.points) {
+          internal::append_little_endian(buffer, p.x);
+          internal::append_little_endian(buffer, p.y);
+          internal::append_little_endian(buffer, p.z);
+          flush_if_full();
+        }
+        for (index_t f = 0; f < t.num_faces(); ++f) {
+          const std::array<unsigned char, 3> c = face_colour(f);
+          buffer.push_back(static_cast<char>(4));
+          for (int k = 0; k < 4; ++k) internal::append_little_endian(buffer, static_cast<std::int32_t>(t.face_vertex(f, k)));
+          buffer.append(reinterpret_cast<const char*>(c.data()), 3);
+          internal::append_little_endian(buffer, static_cast<std::int32_t>(face_patch[f]));
+          flush_if_full();
+        }
+        out.write(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      },
+      binary);
 }
 
-//! OBJ with the mesh vertices and one `l` polyline per vertex chain.
+//! OBJ with one `l` polyline per vertex chain (chains of fewer than two vertices are
+//! skipped) and only the vertices the polylines use, numbered in order of first use.
 inline void write_polylines_obj(const std::string& path, const Quad_mesh& m,
                                 const std::vector<std::vector<index_t>>& vertex_chains) {
+  std::vector<index_t> obj_index(m.points.size(), 0);  // 1-based OBJ index, 0: unused
+  std::vector<index_t> used;
+  for (const auto& chain : vertex_chains) {
+    if (chain.size() < 2) continue;
+    for (index_t v : chain)
+      if (obj_index[v] == 0) {
+        used.push_back(v);
+        obj_index[v] = static_cast<index_t>(used.size());
+      }
+  }
   internal::write_file_atomically(path, [&](std::ostream& out) {
     out << "# quadpart polylines\n" << std::setprecision(std::numeric_limits<double>::max_digits10);
-    for (const Vec3& p : m.points) out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    for (index_t v : used) {
+      const Vec3& p = m.points[v];
+      out << "v " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    }
     for (const auto& chain : vertex_chains) {
       if (chain.size() < 2) continue;
       out << 'l';
-      for (index_t v : chain) out << ' ' << v + 1;
+      for (index_t v : chain) out << ' ' << obj_index[v];
       out << '\n';
     }
   });

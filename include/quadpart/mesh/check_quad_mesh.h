@@ -60,9 +60,13 @@ inline Quad_mesh make_quad_mesh(const Polygon_soup& soup, Quad_mesh_report* repo
   return m;
 }
 
+//! As above, consuming `soup`: its points move into the mesh and its polygons are
+//! released as soon as the topology is built (about 60 bytes per face that would
+//! otherwise stay allocated in the caller's moved-from soup for the whole run).
 inline Quad_mesh make_quad_mesh(Polygon_soup&& soup, Quad_mesh_report* report = nullptr) {
   Quad_mesh m;
   Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology, true);
+  std::vector<std::vector<index_t>>().swap(soup.polygons);
   if (report) *report = r;
   if (!r.valid) throw Invalid_input(r.message);
   m.points = std::move(soup.points);

@@ -123,6 +123,7 @@ struct Pipeline_state {
 inline void set_graph(Pipeline_state& s, Motorcycle_graph g, Stage_record& record, const char* name) {
   s.graph = std::move(g);
   s.has_graph = true;
+  s.layout = Patch_layout();  // release the previous layout before building the next (peak memory)
   s.layout = compute_patch_layout(*s.mesh, s.graph);
   record.name = name;
   record.global_cost = global_path_cost(s.graph, s.topology(), s.theta, s.cost);
