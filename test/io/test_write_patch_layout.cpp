@@ -247,7 +247,7 @@ BOOST_AUTO_TEST_CASE(polylines_obj_holds_only_the_vertices_it_uses) {
     for (std::size_t j = 0; j < chains[c].size(); ++j) {
       BOOST_REQUIRE(lines[c][j] >= 1);
       BOOST_REQUIRE(lines[c][j] <= static_cast<index_t>(v.size()));
-      BOOST_TEST(v[lines[c][j] - 1] == m.points[chains[c][j]]);
+      BOOST_TEST((v[lines[c][j] - 1] == m.points[chains[c][j]]));
     }
   }
 }
