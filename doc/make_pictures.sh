@@ -73,7 +73,7 @@ render() {
   xvfb-run -a f3d --output="$3" --cells --scalars=RGB --comp=-2 --bg-color=1,1,1 --fxaa --camera-view-angle=24 \
     --camera-azimuth-angle=40 --camera-elevation-angle=30 --resolution=640,520 "$scene_ply" >/dev/null 2>&1
   if [ -n "${4:-}" ]; then
-    convert "$3" -gravity North -pointsize 22 -annotate +0+8 "$4" "$3"
+    convert "$3" -gravity North -background white -splice 0x34 -pointsize 22 -annotate +0+6 "$4" "$3"
   fi
 }
 
