@@ -20,6 +20,7 @@ namespace cli {
 
 void make_directory(const std::string& dir);
 
+//! An indented JSON file (report.json, base_complex.json).
 void write_json(const std::string& path, const nlohmann::ordered_json& j);
 
 //! report.json `completion`: the regions layout completion cut, by kind, and what it added.

@@ -128,7 +128,8 @@ std::vector<std::string> collection_folders(const std::vector<std::string>& mesh
 }
 
 int run_collection_command(const std::vector<std::string>& meshes, const std::string& pipeline,
-                           const std::vector<std::string>& sets, bool fit, const std::string& dir, int jobs) {
+                           const std::vector<std::string>& sets, bool fit, const std::string& dir, int jobs,
+                           bool ascii) {
   if (jobs < 1) throw quadpart::Invalid_parameter("--jobs must be at least 1");
   validate_partition_arguments(pipeline, sets, fit);  // exit 2 before any work
   make_directory(dir);
@@ -153,6 +154,7 @@ int run_collection_command(const std::vector<std::string>& meshes, const std::st
     std::vector<std::string> args = {exe, "partition", r.mesh, "--pipeline", pipeline};
     for (const std::string& s : sets) args.insert(args.end(), {"--set", s});
     if (fit) args.push_back("--fit");
+    if (ascii) args.push_back("--ascii");
     args.insert(args.end(), {"--out", sub});
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(&a[0]);

@@ -4,11 +4,13 @@
 #include "cli_common.h"
 #include "input_mesh.h"
 #include "progress_line.h"
+#include "write_layout_json.h"
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/write_deviation_ply.h>
 #include <quadpart/io/write_iges.h>
@@ -181,28 +183,6 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
   return r;
 }
 
-static ordered_json layout_json(const quadpart::Patch_layout& L) {
-  ordered_json patches = ordered_json::array();
-  for (std::size_t p = 0; p < L.patches.size(); ++p) {
-    const quadpart::Patch& P = L.patches[p];
-    ordered_json faces = ordered_json::array();
-    for (quadpart::index_t f : P.faces) faces.push_back({f, L.face_i[f], L.face_j[f]});
-    patches.push_back({{"id", p},
-                       {"structured", P.structured},
-                       {"a", P.a},
-                       {"b", P.b},
-                       {"corners", {P.corners[0], P.corners[1], P.corners[2], P.corners[3]}},
-                       {"from_annulus", P.from_annulus},
-                       {"faces", faces}});
-  }
-  ordered_json j;
-  j["schema_version"] = 1;
-  j["face_fields"] = {"face", "i", "j"};
-  j["corner_order"] = "grid points (0,0), (a,0), (a,b), (0,b)";
-  j["patches"] = patches;
-  return j;
-}
-
 quadpart::Parameter_values validate_partition_arguments(const std::string& pipeline,
                                                         const std::vector<std::string>& sets, bool fit) {
   using namespace quadpart;
@@ -216,11 +196,11 @@ quadpart::Parameter_values validate_partition_arguments(const std::string& pipel
 }
 
 int run_partition_command(const std::string& path, const std::string& pipeline,
-                                 const std::vector<std::string>& sets, bool fit, const std::string& dir) {
+                                 const std::vector<std::string>& sets, bool fit, const std::string& dir, bool ascii) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
   const Parameter_values params = validate_partition_arguments(pipeline, sets, fit);
-  if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir);
+  if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir, ascii);
 
   auto t0 = Clock::now();
   Input_mesh in = read_input_mesh(path, params, pipeline);
@@ -300,9 +280,9 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   make_directory(dir);
   write_refinement(dir, in);
   write_patch_ids(dir + "/patch_id.txt", L.face_patch);
-  write_patches_ply(dir + "/patches.ply", m, L.face_patch);
+  write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
-  write_json(dir + "/layout.json", layout_json(L));
+  write_layout_json(dir + "/layout.json", L);
   if (fit && !fitted.surfaces.empty()) {
     write_iges(dir + "/surfaces.igs", fitted.surfaces);
     write_step(dir + "/surfaces.step", fitted.surfaces);

@@ -132,6 +132,7 @@ inline void set_graph(Pipeline_state& s, Motorcycle_graph g, Stage_record& recor
   const Layout_completion before = s.layout.completion;
   s.graph = std::move(g);
   s.has_graph = true;
+  s.layout = Patch_layout();  // release the previous layout before building the next (peak memory)
   s.layout = compute_patch_layout(*s.mesh, s.graph);
   s.layout.completion = before;
   complete_layout(*s.mesh, s.graph, s.layout, s.theta, s.cost);
