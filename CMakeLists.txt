@@ -9,6 +9,10 @@ endif()
 option(QUADPART_BUILD_EXAMPLES   "Build the command-line tool and examples" ON)
 option(QUADPART_BUILD_TESTS      "Build the Boost.Test suites" ON)
 option(QUADPART_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# Build time: the suites are compiled as a few large translation units (unity build)
+# over one precompiled header of the CGAL, Boost, Eigen and OpenMesh headers they share;
+# every CGAL translation unit otherwise spends 15-25 s parsing the same headers.
+option(QUADPART_FAST_BUILD "Unity build and precompiled headers for tests, examples and benchmarks" ON)
 set(QUADPART_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder with the real quad meshes used by tests and benchmarks")
 
@@ -21,18 +25,22 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)  # the parallel enumerator uses std::thread
 
-add_library(quadpart INTERFACE)
-add_library(quadpart::quadpart ALIAS quadpart)
-target_compile_features(quadpart INTERFACE cxx_std_17)
-target_include_directories(quadpart INTERFACE
+# The header-only library. Its target is `quadpart_library`, exported and aliased as
+# `quadpart::quadpart`, so that the plain name `quadpart` can build the command-line
+# tool (`cmake --build build --target quadpart`, the README's quick start).
+add_library(quadpart_library INTERFACE)
+set_target_properties(quadpart_library PROPERTIES EXPORT_NAME quadpart)
+add_library(quadpart::quadpart ALIAS quadpart_library)
+target_compile_features(quadpart_library INTERFACE cxx_std_17)
+target_include_directories(quadpart_library INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(quadpart INTERFACE CGAL::CGAL Boost::graph Eigen3::Eigen Threads::Threads)
+target_link_libraries(quadpart_library INTERFACE CGAL::CGAL Boost::graph Eigen3::Eigen Threads::Threads)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/quadpart DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS quadpart EXPORT quadpartTargets)
+install(TARGETS quadpart_library EXPORT quadpartTargets)
 install(EXPORT quadpartTargets NAMESPACE quadpart::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
 configure_package_config_file(cmake/quadpartConfig.cmake.in

@@ -7,6 +7,9 @@ add_executable(quadpart_cli quadpart/main.cpp quadpart/cli_common.cpp quadpart/p
                quadpart/bimonotone_command.cpp)
 set_target_properties(quadpart_cli PROPERTIES OUTPUT_NAME quadpart)
 target_link_libraries(quadpart_cli PRIVATE quadpart::quadpart CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `--target quadpart` builds the tool and nothing else (README, quick start).
+add_custom_target(quadpart)
+add_dependencies(quadpart quadpart_cli)
 
 # A minimal library example: validation and base complex on a CGAL Surface_mesh,
 # results through the caller's property maps.
@@ -24,6 +27,13 @@ foreach(example IN LISTS QUADPART_EXAMPLES)
   target_link_libraries(${example} PRIVATE quadpart::quadpart)
 endforeach()
 target_link_libraries(example_openmesh PRIVATE OpenMeshCore)
+# One precompiled header for all example programs (QUADPART_FAST_BUILD; same flags).
+if(QUADPART_FAST_BUILD)
+  target_precompile_headers(example_base_complex PRIVATE ${PROJECT_SOURCE_DIR}/cmake/precompiled.h)
+  foreach(example IN LISTS QUADPART_EXAMPLES)
+    target_precompile_headers(${example} REUSE_FROM example_base_complex)
+  endforeach()
+endif()
 if(QUADPART_BUILD_TESTS)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_output)
   foreach(example IN LISTS QUADPART_EXAMPLES example_base_complex)

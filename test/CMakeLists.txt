@@ -26,6 +26,33 @@ target_compile_definitions(quadpart_tests PRIVATE BOOST_TEST_DYN_LINK
   QUADPART_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
+# Build time (QUADPART_FAST_BUILD): the suites are compiled in unity batches of up to
+# three sources of one folder (names private to a test file must differ within its
+# folder) over
+# one precompiled header; test_main.cpp (BOOST_TEST_MODULE) and the OpenCASCADE test
+# (its own include path) are compiled alone.
+if(QUADPART_FAST_BUILD)
+  set_target_properties(quadpart_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(batch_size 3)  # sources per translation unit, never across folders
+  foreach(source IN LISTS QUADPART_TEST_SOURCES)
+    get_filename_component(folder "${source}" DIRECTORY)
+    get_filename_component(folder "${folder}" NAME)
+    if(NOT DEFINED count_${folder})
+      set(count_${folder} 0)
+    endif()
+    math(EXPR batch "${count_${folder}} / ${batch_size}")
+    math(EXPR count_${folder} "${count_${folder}} + 1")
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP "${folder}_${batch}")
+  endforeach()
+  target_precompile_headers(quadpart_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/cmake/precompiled.h
+    <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+    <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>
+    <boost/mpl/list.hpp>
+    <boost/test/unit_test.hpp>)
+  set_source_files_properties(test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
+
 # OpenCASCADE reads the exported IGES/STEP files back (test-only, optional; Debian
 # libocct-data-exchange-dev). Its headers are used in test/fitting/test_cad_export.cpp only.
 # The toolkits are linked by file: Debian's OCCT targets also name libtbb.so, which only
@@ -41,7 +68,8 @@ if(OpenCASCADE_FOUND)
     target_link_libraries(quadpart_tests PRIVATE "${QUADPART_OCCT_${toolkit}}")
   endforeach()
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fitting/test_cad_export.cpp PROPERTIES
-    COMPILE_DEFINITIONS QUADPART_HAVE_OCCT COMPILE_OPTIONS "-isystem;${OpenCASCADE_INCLUDE_DIR}")
+    COMPILE_DEFINITIONS QUADPART_HAVE_OCCT COMPILE_OPTIONS "-isystem;${OpenCASCADE_INCLUDE_DIR}"
+    SKIP_UNITY_BUILD_INCLUSION ON)
 elseif(DEFINED ENV{CI})
   message(FATAL_ERROR "CI must check the CAD export with OpenCASCADE: install libocct-data-exchange-dev (.ci/setup)")
 else()

@@ -33,12 +33,12 @@ Vec3 centroid(const Quad_mesh& m, index_t f) {
 }
 
 // A mesh with its normals and non-flatness (default traits) and feature flags.
-struct Fixture {
+struct Pci_fixture {
   Quad_mesh m;
   std::vector<Vec3> n;
   std::vector<double> F;
   std::vector<std::uint8_t> feature;
-  explicit Fixture(const Polygon_soup& soup) : m(make_quad_mesh(soup)) {
+  explicit Pci_fixture(const Polygon_soup& soup) : m(make_quad_mesh(soup)) {
     Bimonotone_region_traits tr;
     n = tr.face_normals(m);
     F = tr.face_nonflatness(m, n);
@@ -77,7 +77,7 @@ struct Fixture {
 
 // The result's own checks, the independent region check of every partition, labels and
 // feature edges consistent, and the features unchanged.
-void check_result(const Fixture& x, const Bimonotone_layout& in, const Bimonotone_layout& out) {
+void check_pci_result(const Pci_fixture& x, const Bimonotone_layout& in, const Bimonotone_layout& out) {
   const Quad_topology& t = x.m.topology;
   BOOST_TEST(out.checks.bimonotone);
   BOOST_TEST(out.checks.no_interior_extraordinary_vertex);
@@ -103,8 +103,8 @@ void check_result(const Fixture& x, const Bimonotone_layout& in, const Bimonoton
 bool is_rectangle(const Bimonotone_partition& p) { return std::size_t(p.width) * p.height == p.faces.size(); }
 
 // Grid faces by their cell: make_open_grid puts face (i, j) at centroid (i + .5, j + .5).
-int cell_i(const Fixture& x, index_t f) { return int(std::floor(centroid(x.m, f).x)); }
-int cell_j(const Fixture& x, index_t f) { return int(std::floor(centroid(x.m, f).y)); }
+int cell_i(const Pci_fixture& x, index_t f) { return int(std::floor(centroid(x.m, f).x)); }
+int cell_j(const Pci_fixture& x, index_t f) { return int(std::floor(centroid(x.m, f).y)); }
 
 Partition_configuration_options growth_only() {
   Partition_configuration_options o;
@@ -120,13 +120,13 @@ BOOST_AUTO_TEST_SUITE(pci)
 // Four rectangles of a flat grid, no feature: both the planar merge (3.6.1) and the
 // growing alone (3.6.3) give one partition, the whole grid; it is planar.
 BOOST_AUTO_TEST_CASE(four_rectangles_become_one) {
-  Fixture x(make_open_grid(8, 6));
+  Pci_fixture x(make_open_grid(8, 6));
   const Bimonotone_layout in = x.layout([&](index_t f) { return (cell_i(x, f) >= 5) + 2 * (cell_j(x, f) >= 2); });
   BOOST_REQUIRE(in.checks.all());
   BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
   for (const Partition_configuration_options& o : {Partition_configuration_options{}, growth_only()}) {
     const Bimonotone_layout out = x.pci(in, o);
-    check_result(x, in, out);
+    check_pci_result(x, in, out);
     BOOST_TEST(out.num_partitions() == 1u);
     BOOST_TEST(out.partitions[0].width * out.partitions[0].height == 48);
     BOOST_TEST(out.partitions[0].planar);
@@ -143,25 +143,25 @@ BOOST_AUTO_TEST_CASE(four_rectangles_become_one) {
 BOOST_AUTO_TEST_CASE(one_face_partitions_disappear) {
   Polygon_soup soup = make_open_grid(7, 5);
   for (Vec3& p : soup.points) p.z = 0.2 * p.x * p.x + 0.1 * p.y * p.y;
-  Fixture x(soup);
+  Pci_fixture x(soup);
   const Bimonotone_layout in = x.layout([](index_t f) { return f; });
   BOOST_REQUIRE_EQUAL(in.num_partitions(), 35u);
   const Bimonotone_layout out = x.pci(in);
-  check_result(x, in, out);
+  check_pci_result(x, in, out);
   BOOST_TEST(out.num_partitions() == 1u);
   BOOST_TEST(!out.partitions[0].planar);
 }
 
 // A feature line along a whole grid line keeps two partitions, one per side.
 BOOST_AUTO_TEST_CASE(feature_line_keeps_two) {
-  Fixture x(make_open_grid(8, 8));
+  Pci_fixture x(make_open_grid(8, 8));
   x.feature_between([&](index_t f) { return cell_i(x, f) >= 3; });
   const Bimonotone_layout in = x.layout([&](index_t f) { return (cell_i(x, f) >= 3) + 2 * (cell_j(x, f) >= 4); });
   BOOST_REQUIRE(in.checks.all());
   BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
   for (const Partition_configuration_options& o : {Partition_configuration_options{}, growth_only()}) {
     const Bimonotone_layout out = x.pci(in, o);
-    check_result(x, in, out);
+    check_pci_result(x, in, out);
     BOOST_TEST(out.num_partitions() == 2u);
     for (index_t f = 0; f < x.m.topology.num_faces(); ++f)
       BOOST_TEST(out.face_partition[f] == out.face_partition[cell_i(x, f) >= 3 ? 3 : 0]);
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(feature_line_keeps_two) {
 // A feature segment ending inside the grid (an L of feature edges): growth goes round its
 // end but never across it.
 BOOST_AUTO_TEST_CASE(growth_never_crosses_a_feature_edge) {
-  Fixture x(make_open_grid(10, 10));
+  Pci_fixture x(make_open_grid(10, 10));
   const Quad_topology& t = x.m.topology;
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (t.is_boundary_edge(e)) continue;
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(growth_never_crosses_a_feature_edge) {
       o.merge_planar = merge;
       const Bimonotone_layout out = x.pci(in, o);
       BOOST_TEST_CONTEXT("P_beta " << shape << " merge " << merge) {
-        check_result(x, in, out);
+        check_pci_result(x, in, out);
         BOOST_TEST(out.num_partitions() >= 2u);
         BOOST_TEST(out.num_partitions() <= in.num_partitions());
       }
@@ -208,7 +208,7 @@ BOOST_AUTO_TEST_CASE(no_extraordinary_vertex_inside_and_count_never_rises) {
       {"box", make_subdivided_box(6)},       {"l_shape", make_l_shape(2)}, {"stair", make_stair(2)},
       {"cross", make_voxel_cross(2)},        {"ring", make_voxel_ring(2)}, {"two_boxes", make_two_boxes(4)}};
   for (const auto& s : shapes) {
-    Fixture x(s.second);
+    Pci_fixture x(s.second);
     for (int input = 0; input < 2; ++input) {
       const Bimonotone_layout in = input == 0 ? x.emg_layout() : x.qrg_layout();
       BOOST_REQUIRE(in.checks.all());
@@ -220,8 +220,8 @@ BOOST_AUTO_TEST_CASE(no_extraordinary_vertex_inside_and_count_never_rises) {
         o.neighbour_policy = Pci_neighbour_policy::split;
         const Bimonotone_layout split = x.pci(in, o);
         BOOST_TEST_CONTEXT(s.first << (input == 0 ? " EMG" : " QRG") << " P_beta " << shape) {
-          check_result(x, in, out);
-          check_result(x, in, split);
+          check_pci_result(x, in, out);
+          check_pci_result(x, in, split);
           BOOST_TEST(out.num_partitions() <= in.num_partitions());
           BOOST_TEST_MESSAGE(s.first << (input == 0 ? " EMG " : " QRG ") << "P_beta " << shape << ": "
                                      << in.num_partitions() << " -> " << out.num_partitions()
@@ -238,7 +238,7 @@ BOOST_AUTO_TEST_CASE(no_extraordinary_vertex_inside_and_count_never_rises) {
 BOOST_AUTO_TEST_CASE(random_feature_edges) {
   std::mt19937 rng(7);
   for (const Polygon_soup& soup : {make_voxel_cross(2), make_stair(2), make_voxel_ring(1), make_subdivided_box(7)}) {
-    Fixture x(soup);
+    Pci_fixture x(soup);
     for (int round = 0; round < 3; ++round) {
       std::fill(x.feature.begin(), x.feature.end(), 0);
       for (auto& e : x.feature) e = rng() % 100 < 6;
@@ -251,7 +251,7 @@ BOOST_AUTO_TEST_CASE(random_feature_edges) {
           o.neighbour_policy = policy;
           const Bimonotone_layout out = x.pci(in, o);
           BOOST_TEST_CONTEXT("round " << round << " P_beta " << shape << " policy " << int(policy)) {
-            check_result(x, in, out);
+            check_pci_result(x, in, out);
             if (policy == Pci_neighbour_policy::keep_whole) BOOST_TEST(out.num_partitions() <= in.num_partitions());
           }
         }
@@ -265,7 +265,7 @@ BOOST_AUTO_TEST_CASE(random_feature_edges) {
 BOOST_AUTO_TEST_CASE(zero_shape_keeps_rectangles) {
   Polygon_soup soup = make_open_grid(12, 9);
   for (Vec3& p : soup.points) p.z = 2.0 * std::sin(0.35 * p.x) + 0.3 * std::cos(0.5 * p.y);
-  Fixture x(soup);
+  Pci_fixture x(soup);
   const Bimonotone_layout in = x.layout([&](index_t f) {
     const int i = cell_i(x, f), j = cell_j(x, f);
     return (i >= 3) + (i >= 7) + 3 * ((j >= 4) + (j >= 6));
@@ -275,18 +275,18 @@ BOOST_AUTO_TEST_CASE(zero_shape_keeps_rectangles) {
   Partition_configuration_options o;
   o.shape = 0.0;
   const Bimonotone_layout out = x.pci(in, o);
-  check_result(x, in, out);
+  check_pci_result(x, in, out);
   BOOST_TEST(out.num_partitions() < in.num_partitions());
   for (const Bimonotone_partition& p : out.partitions) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
   for (const Bimonotone_partition& p : out.partitions)
     if (p.faces.size() > 1) BOOST_TEST(!p.planar);
   // The same on the voxel shapes' EMG patches (rectangles), without the planar merge.
   for (const Polygon_soup& s : {make_l_shape(2), make_voxel_cross(1), make_subdivided_box(5)}) {
-    Fixture y(s);
+    Pci_fixture y(s);
     const Bimonotone_layout e = y.emg_layout();
     for (const Bimonotone_partition& p : e.partitions) BOOST_REQUIRE(is_rectangle(p));
     const Bimonotone_layout r = y.pci(e, [] { Partition_configuration_options q = growth_only(); q.shape = 0; return q; }());
-    check_result(y, e, r);
+    check_pci_result(y, e, r);
     for (const Bimonotone_partition& p : r.partitions) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
   }
 }
@@ -294,7 +294,7 @@ BOOST_AUTO_TEST_CASE(zero_shape_keeps_rectangles) {
 // 3.6.1 on a box whose faces are cut into four quadrants each, the box edges feature
 // edges: the planar quadrants of each box face merge, giving one planar partition per face.
 BOOST_AUTO_TEST_CASE(planar_merge_on_a_box) {
-  Fixture x(make_subdivided_box(4));
+  Pci_fixture x(make_subdivided_box(4));
   auto box_face = [&](index_t f) {
     const Vec3& n = x.n[f];
     for (int a = 0; a < 3; ++a)
@@ -314,7 +314,7 @@ BOOST_AUTO_TEST_CASE(planar_merge_on_a_box) {
   merge_only.grow = false;
   for (const Partition_configuration_options& o : {merge_only, Partition_configuration_options{}}) {
     const Bimonotone_layout out = x.pci(in, o);
-    check_result(x, in, out);
+    check_pci_result(x, in, out);
     BOOST_TEST(out.num_partitions() == 6u);
     for (const Bimonotone_partition& p : out.partitions) {
       BOOST_TEST(p.planar);
@@ -331,7 +331,7 @@ BOOST_AUTO_TEST_CASE(planar_merge_on_a_box) {
 
 // Same input, same parameters: identical labels, grids and flags.
 BOOST_AUTO_TEST_CASE(deterministic) {
-  Fixture x(make_voxel_cross(2));
+  Pci_fixture x(make_voxel_cross(2));
   const Bimonotone_layout in = x.qrg_layout();
   const Bimonotone_layout a = x.pci(in), b = x.pci(in);
   BOOST_TEST((a.face_partition == b.face_partition));
@@ -345,7 +345,7 @@ BOOST_AUTO_TEST_CASE(deterministic) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_arguments) {
-  Fixture x(make_open_grid(4, 4));
+  Pci_fixture x(make_open_grid(4, 4));
   const Bimonotone_layout in = x.layout([](index_t) { return 0; });
   Partition_configuration_options o;
   o.shape = -1;

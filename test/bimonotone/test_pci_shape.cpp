@@ -26,13 +26,13 @@ using namespace quadpart;
 namespace {
 
 // make_open_grid(nu, nv), optionally bent (nothing planar); face (i, j) is face i + j nu.
-struct Grid {
+struct Shape_grid {
   int nu, nv;
   Quad_mesh m;
   std::vector<Vec3> n;
   std::vector<double> F;
   std::vector<std::uint8_t> feature;
-  Grid(int nu_, int nv_, bool bent) : nu(nu_), nv(nv_), m(make_quad_mesh(soup(nu_, nv_, bent))) {
+  Shape_grid(int nu_, int nv_, bool bent) : nu(nu_), nv(nv_), m(make_quad_mesh(soup(nu_, nv_, bent))) {
     Bimonotone_region_traits tr;
     n = tr.face_normals(m);
     F = tr.face_nonflatness(m, n);
@@ -65,7 +65,7 @@ struct Grid {
   }
 };
 
-void check_valid(const Grid& g, const Bimonotone_layout& out) {
+void check_valid(const Shape_grid& g, const Bimonotone_layout& out) {
   BOOST_TEST(out.checks.all());
   for (const Bimonotone_partition& p : out.partitions) BOOST_TEST(is_bimonotone_region(g.m, p.faces));
 }
@@ -73,7 +73,7 @@ void check_valid(const Grid& g, const Bimonotone_layout& out) {
 // Whether partition `a` and `b` of `L` could be one partition under the shape control
 // with P_β = `shape`: no feature edge between them, the union bi-monotone, its rows or its
 // columns with successive lengths ζ ≤ P_β (default traits), recomputed from the layout.
-bool admissible_union(const Grid& g, const Bimonotone_layout& L, index_t a, index_t b, double shape) {
+bool admissible_union(const Shape_grid& g, const Bimonotone_layout& L, index_t a, index_t b, double shape) {
   const Quad_topology& t = g.m.topology;
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (t.is_boundary_edge(e) || !L.edge_is_feature[e]) continue;
@@ -105,8 +105,8 @@ bool admissible_union(const Grid& g, const Bimonotone_layout& L, index_t a, inde
 // from i = 0), fenced off by feature edges from the rest D of an 8×6 grid. ζ between the
 // row lengths 8 and 6 is 2/8 = 0.25, between 6 and 4 is 2/6 ≈ 0.33 (default traits: ζ =
 // |(d−c)−(b−a)|/(b−a+1)); every other reading is larger.
-struct Staircase : Grid {
-  explicit Staircase(bool bent) : Grid(8, 6, bent) {
+struct Shape_staircase : Shape_grid {
+  explicit Shape_staircase(bool bent) : Shape_grid(8, 6, bent) {
     feature_between([](int i, int j) { return label(i, j) == 3; });
   }
   static index_t label(int i, int j) {
@@ -129,7 +129,7 @@ BOOST_AUTO_TEST_SUITE(pci_shape)
 BOOST_AUTO_TEST_CASE(larger_shape_gives_fewer_partitions) {
   const std::vector<std::pair<double, std::size_t>> expected = {{0.0, 4}, {0.2, 4}, {0.25, 3}, {0.3, 3}, {0.34, 2}, {1.0, 2}};
   for (bool bent : {false, true}) {
-    const Staircase g(bent);
+    const Shape_staircase g(bent);
     const Bimonotone_layout in = g.input();
     BOOST_REQUIRE(in.checks.all());
     BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
@@ -163,7 +163,7 @@ BOOST_AUTO_TEST_CASE(larger_shape_gives_fewer_partitions) {
 // at P_β = 0.2, not at P_β = 0 (ζ > 0). The three faces (1-3, 4) stay apart (rows 4, 3:
 // ζ = 1/4 > 0.2). At P_β = 0.25 the growing itself takes them.
 BOOST_AUTO_TEST_CASE(frozen_remnant_is_absorbed) {
-  Grid g(4, 5, true);
+  Shape_grid g(4, 5, true);
   const Quad_topology& t = g.m.topology;
   for (int k = 0; k < 4; ++k) {  // the one feature edge (0, 4)|(1, 4)
     const index_t h = 4 * g.face(0, 4) + k;
@@ -210,7 +210,7 @@ BOOST_AUTO_TEST_CASE(no_admissible_pair_remains) {
   std::size_t left_without = 0;
   std::mt19937 rng(11);
   for (int round = 0; round < 4; ++round) {
-    Grid g(9, 7, true);
+    Shape_grid g(9, 7, true);
     for (auto& e : g.feature) e = rng() % 100 < 8;
     // QRG-like input: every face its own partition, then the growing of 3.6.3.
     const Bimonotone_layout in = g.layout([&](int i, int j) { return index_t(i + j * 9); });

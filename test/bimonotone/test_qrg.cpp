@@ -19,12 +19,12 @@ using namespace quadpart;
 namespace {
 
 // make_open_grid(nu, nv) as one EMG patch: face (i, j) is face i + j nu at cell (i, j).
-struct Grid {
+struct Qrg_grid {
   int nu, nv;
   Quad_mesh m;
   Patch_layout emg;
   std::vector<std::uint8_t> feature;
-  Grid(int nu_, int nv_)
+  Qrg_grid(int nu_, int nv_)
       : nu(nu_), nv(nv_), m(make_quad_mesh(make_open_grid(nu_, nv_))),
         emg(compute_patch_layout(m, std::vector<std::uint8_t>(m.topology.num_edges(), 0))),
         feature(m.topology.num_edges(), 0) {}
@@ -68,7 +68,7 @@ BOOST_AUTO_TEST_SUITE(qrg)
 
 BOOST_AUTO_TEST_CASE(patch_without_feature_is_one_partition) {
   for (auto size : {std::make_pair(7, 5), std::make_pair(3, 9), std::make_pair(1, 1)}) {
-    Grid g(size.first, size.second);
+    Qrg_grid g(size.first, size.second);
     BOOST_REQUIRE(g.emg.num_patches() == 1u);
     for (double shape : {0.0, 0.2, 1.0})
       for (auto dir : {Qrg_chord_direction::across_features, Qrg_chord_direction::along_i, Qrg_chord_direction::along_j}) {
@@ -87,7 +87,7 @@ BOOST_AUTO_TEST_CASE(patch_without_feature_is_one_partition) {
 
 BOOST_AUTO_TEST_CASE(feature_along_a_grid_line_gives_two_rectangles) {
   for (auto dir : {Qrg_chord_direction::across_features, Qrg_chord_direction::along_i, Qrg_chord_direction::along_j}) {
-    Grid g(8, 6);
+    Qrg_grid g(8, 6);
     g.feature_between([](int, int j) { return j < 3; });  // the 8 edges of grid line j = 3
     Qrg_options o;
     o.chord_direction = dir;
@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(feature_along_a_grid_line_gives_two_rectangles) {
     BOOST_TEST(L.face_partition[g.face(7, 2)] == 0);
     BOOST_TEST(L.face_partition[g.face(0, 3)] == 1);
 
-    Grid h(8, 6);
+    Qrg_grid h(8, 6);
     h.feature_between([](int i, int) { return i < 5; });  // grid line i = 5
     Bimonotone_layout M = h.qrg(o);
     require_bimonotone(h.m, M);
@@ -116,7 +116,7 @@ BOOST_AUTO_TEST_CASE(feature_along_a_grid_line_gives_two_rectangles) {
 BOOST_AUTO_TEST_CASE(diagonal_staircase_gives_two_bimonotone_partitions) {
   // Feature curve: the staircase between the cells i > j and i <= j of an 8 x 8 patch.
   const int n = 8;
-  Grid g(n, n);
+  Qrg_grid g(n, n);
   g.feature_between([](int i, int j) { return i > j; });
   std::set<index_t> lower, upper;
   for (int j = 0; j < n; ++j)
@@ -141,7 +141,7 @@ BOOST_AUTO_TEST_CASE(diagonal_staircase_gives_two_bimonotone_partitions) {
 
 BOOST_AUTO_TEST_CASE(partition_count_non_increasing_in_shape) {
   // A curved feature: a quarter circle of radius 11 around the corner of a 16 x 16 patch.
-  Grid g(16, 16);
+  Qrg_grid g(16, 16);
   g.feature_between([](int i, int j) { return (i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) < 121.0; });
   std::vector<std::size_t> counts;
   for (double shape : {0.0, 0.2, 0.4, 0.6}) {
@@ -162,7 +162,7 @@ BOOST_AUTO_TEST_CASE(widened_bounds_hold_narrowed_bounds_break) {
   // Chords along i. Row j = 0 is the first poly-chord [0, 5]; feature edges below cells
   // (0, 1) and (1, 1) cut row 1 to [2, 5]; Algorithm 1's narrowed LB = 2 lets row 2
   // extend back to [0, 5], so column i = 0 holds rows 0 and 2 but not 1.
-  Grid g(6, 3);
+  Qrg_grid g(6, 3);
   g.feature[g.edge_between(g.face(0, 0), g.face(0, 1))] = 1;
   g.feature[g.edge_between(g.face(1, 0), g.face(1, 1))] = 1;
   Qrg_options o;
@@ -184,7 +184,7 @@ BOOST_AUTO_TEST_CASE(random_features_always_bimonotone_with_widened_bounds) {
   std::mt19937 rng(7);
   int narrow_failures = 0, cases = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    Grid g(9 + trial % 5, 7 + trial % 3);
+    Qrg_grid g(9 + trial % 5, 7 + trial % 3);
     for (auto& f : g.feature) f = (rng() % 100) < 15 ? 1 : 0;
     for (double shape : {0.0, 0.3, 1.0, 10.0})
       for (auto seed_choice : {Qrg_seed_choice::smallest_face, Qrg_seed_choice::random}) {
@@ -231,7 +231,7 @@ BOOST_AUTO_TEST_CASE(regions_stay_inside_their_emg_patch) {
 }
 
 BOOST_AUTO_TEST_CASE(deterministic) {
-  Grid g(16, 16);
+  Qrg_grid g(16, 16);
   g.feature_between([](int i, int j) { return (i - 3) * (i - 3) + (j - 12) * (j - 12) < 40; });
   for (auto seed_choice : {Qrg_seed_choice::smallest_face, Qrg_seed_choice::random}) {
     Qrg_options o;
@@ -250,7 +250,7 @@ BOOST_AUTO_TEST_CASE(deterministic) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_arguments) {
-  Grid g(4, 4);
+  Qrg_grid g(4, 4);
   Qrg_options o;
   o.shape = -0.1;
   BOOST_CHECK_THROW(g.qrg(o), Invalid_parameter);

@@ -47,7 +47,7 @@ Polygon_soup subdivide_linear(const Polygon_soup& s, int steps) {
   return cur;
 }
 
-index_t vertex_at(const Polygon_soup& s, Vec3 p) {
+index_t pf_vertex_at(const Polygon_soup& s, Vec3 p) {
   for (std::size_t v = 0; v < s.points.size(); ++v)
     if (norm(s.points[v] - p) < 1e-9) return static_cast<index_t>(v);
   BOOST_FAIL("no vertex at " << p.x << " " << p.y << " " << p.z);
@@ -55,7 +55,7 @@ index_t vertex_at(const Polygon_soup& s, Vec3 p) {
 }
 
 // Every patch is a structured disk by the test's own check (test/layout/independent_checks.h).
-void check_independent(const Quad_mesh& m, const Patch_layout& L) {
+void check_pf_independent(const Quad_mesh& m, const Patch_layout& L) {
   BOOST_TEST(L.checks.all());
   for (std::size_t p = 0; p < L.patches.size(); ++p) {
     auto d = quadpart_test::independent_disk_shape(m.topology, L.patches[p].faces, L.edge_is_patch_boundary);
@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(feature_curves_type1_on_a_box) {
   BOOST_TEST(curves.size() == 12u); // the twelve cube edges, corner to corner
   BOOST_TEST(count_type(curves, Feature_curve_type::type1) == 12u);
   Path_flipping_partition r = partition_path_flipping(m);
-  check_independent(m, r.layout);
+  check_pf_independent(m, r.layout);
   check_curves_on_boundaries(m, r);
   BOOST_TEST(feature_coverage(m.topology, r.theta, r.layout) == 1.0);
 }
@@ -95,15 +95,15 @@ BOOST_AUTO_TEST_CASE(feature_curve_type2_from_an_extraordinary_vertex) {
   // L-shape, each voxel face a 4x4 grid; a tent ridge from the inner top corner (valence 5)
   // into the top face along y = 1, ending at a regular vertex.
   Polygon_soup s = subdivide_linear(make_l_shape(0), 2);
-  for (double x : {0.75, 0.5}) s.points[vertex_at(s, {x, 1, 1})].z += 0.25;
+  for (double x : {0.75, 0.5}) s.points[pf_vertex_at(s, {x, 1, 1})].z += 0.25;
   Quad_mesh m = make_quad_mesh(s);
-  BOOST_TEST(m.topology.is_extraordinary(vertex_at(s, {1, 1, 1})));
+  BOOST_TEST(m.topology.is_extraordinary(pf_vertex_at(s, {1, 1, 1})));
   Path_flipping_partition_options o;
   o.min_feature_length = 2;
   Path_flipping_partition r = partition_path_flipping(m, o);
   BOOST_TEST(count_type(r.feature_curves, Feature_curve_type::type2) >= 1u);
   BOOST_TEST(r.feature_curves_dropped == 0u);
-  check_independent(m, r.layout);
+  check_pf_independent(m, r.layout);
   check_curves_on_boundaries(m, r);
 }
 
@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(feature_curve_type3_ridge_through_regular_vertices) {
     BOOST_TEST(!m.topology.is_extraordinary(c.vertices.front()));
     BOOST_TEST(!m.topology.is_extraordinary(c.vertices.back()));
   }
-  check_independent(m, r.layout);
+  check_pf_independent(m, r.layout);
   check_curves_on_boundaries(m, r);
   // The ridge's two outward seeds run to the mesh boundary: two patches.
   BOOST_TEST(r.layout.num_patches() >= 2u);
@@ -145,7 +145,7 @@ BOOST_AUTO_TEST_CASE(feature_curve_closed_ring_around_a_box) {
   integrate_feature_curves(m.topology, curves, to);
   Motorcycle_graph g = trace_motorcycle_graph(m, to, Speed_control(theta));
   Patch_layout L = compute_patch_layout(m, g);
-  check_independent(m, L);
+  check_pf_independent(m, L);
   for (const auto& c : curves)
     for (index_t h : c.halfedges) BOOST_TEST(L.edge_is_patch_boundary[m.topology.edge(h)] == 1);
   // The whole pipeline keeps every feature edge of the ring on the graph too, with
@@ -154,7 +154,7 @@ BOOST_AUTO_TEST_CASE(feature_curve_closed_ring_around_a_box) {
     Path_flipping_partition_options o;
     o.tag_feature_neighbours = tag;
     Path_flipping_partition r = partition_path_flipping(m, o);
-    check_independent(m, r.layout);
+    check_pf_independent(m, r.layout);
     check_curves_on_boundaries(m, r);
     BOOST_TEST(r.feature_curves_dropped == 0u);
   }
@@ -196,7 +196,7 @@ BOOST_AUTO_TEST_CASE(user_feature_edges_are_integrated) {
   Path_flipping_partition r = partition_path_flipping(m, o);
   BOOST_TEST(r.feature_curves.size() == 1u);
   BOOST_TEST(r.feature_curves[0].from_user);
-  check_independent(m, r.layout);
+  check_pf_independent(m, r.layout);
   check_curves_on_boundaries(m, r);
   o.feature_edges = {{0, 14}};
   BOOST_CHECK_THROW(partition_path_flipping(m, o), Invalid_parameter);
@@ -284,7 +284,7 @@ BOOST_AUTO_TEST_CASE(greedy_never_raises_cost_and_random_is_reproducible) {
         auto r = flip_paths(m, theta, sc, g, o);
         BOOST_TEST(r.final_cost <= last + 1e-9);
         BOOST_TEST(std::abs(r.final_cost - global_path_cost(r.graph, m.topology, theta)) < 1e-6);
-        check_independent(m, compute_patch_layout(m, r.graph));
+        check_pf_independent(m, compute_patch_layout(m, r.graph));
         last = r.final_cost;
       }
       Path_flipping_options o;
@@ -299,7 +299,7 @@ BOOST_AUTO_TEST_CASE(greedy_never_raises_cost_and_random_is_reproducible) {
       BOOST_TEST(r1.final_cost == r2.final_cost);
       BOOST_TEST(r1.operations == r2.operations);
       BOOST_TEST(r1.graph.edge_on_graph == r2.graph.edge_on_graph);
-      check_independent(m, compute_patch_layout(m, r1.graph));
+      check_pf_independent(m, compute_patch_layout(m, r1.graph));
     }
   }
 }
@@ -311,7 +311,7 @@ BOOST_AUTO_TEST_CASE(pf_pipeline_on_every_real_mesh) {
       auto t0 = std::chrono::steady_clock::now();
       Path_flipping_partition r = partition_path_flipping(m);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      check_independent(m, r.layout);
+      check_pf_independent(m, r.layout);
       check_curves_on_boundaries(m, r);
       BOOST_TEST(r.stages.size() == 3u);
       for (std::size_t s = 1; s < r.stages.size(); ++s)
