@@ -9,6 +9,9 @@ endif()
 option(QUADPART_BUILD_EXAMPLES   "Build the command-line tool and examples" ON)
 option(QUADPART_BUILD_TESTS      "Build the Boost.Test suites" ON)
 option(QUADPART_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(QUADPART_FUZZ "Build the libFuzzer targets of test/fuzz (clang only; own build folder, .ci/fuzz)" OFF)
+set(QUADPART_SANITIZE "" CACHE STRING
+    "Sanitizers the tests, the command-line tool and the examples are built with, e.g. address;undefined")
 set(QUADPART_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/meshes" CACHE PATH
     "Folder with the real quad meshes used by tests and benchmarks")
 
@@ -45,7 +48,15 @@ install(FILES "${CMAKE_BINARY_DIR}/quadpartConfig.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quadpart)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/quadpart)
 
-if(QUADPART_BUILD_TESTS)
+# Sanitizer builds (g++ or clang): every target of this build, none of an installed
+# package's consumers. A finding aborts the program, so that CTest sees it fail.
+if(QUADPART_SANITIZE)
+  list(JOIN QUADPART_SANITIZE "," QUADPART_SANITIZE_LIST)
+  add_compile_options(-fsanitize=${QUADPART_SANITIZE_LIST} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${QUADPART_SANITIZE_LIST})
+endif()
+
+if(QUADPART_BUILD_TESTS OR QUADPART_FUZZ)
   enable_testing()  # before examples/, whose programs CTest runs too
 endif()
 if(QUADPART_BUILD_EXAMPLES)
@@ -53,6 +64,9 @@ if(QUADPART_BUILD_EXAMPLES)
 endif()
 if(QUADPART_BUILD_TESTS)
   add_subdirectory(test)
+endif()
+if(QUADPART_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 if(QUADPART_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

@@ -55,3 +55,29 @@ file(WRITE ${OUT}/bad_features.txt "0 1\n2 x\n")
 add_test(NAME cli_partition_pf_bad_features COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;pf\;--set\;features=${OUT}/bad_features.txt\;--out\;${OUT}/p -DEXPECT_RC=2
   -DEXPECT_TEXT=line\ 2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+
+# Regressions of issue 15 (test/regressions/): coordinates whose squares overflow or
+# underflow are valid input, handled by scaling internally; never a signal.
+set(REG ${PROJECT_SOURCE_DIR}/test/regressions)
+foreach(pipeline mcg emg sc pf enum bimonotone)
+  foreach(mesh quad_1e308 quad_pm1e308)
+    add_test(NAME cli_regression_${mesh}_${pipeline}_fit COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${REG}/${mesh}.off
+      -DARGS=partition\;--pipeline\;${pipeline}\;--fit\;--out\;${OUT}/reg_${mesh}_${pipeline} -DEXPECT_RC=0
+      -DEXPECT_TEXT=valid -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+  endforeach()
+  foreach(scale 2e1000 2e-1000)
+    add_test(NAME cli_regression_lshape_scaled_${scale}_${pipeline} COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+      -DMESH=${REG}/lshape_scaled_${scale}.off -DREFERENCE=${REG}/lshape.off -DOUT=${OUT}/reg_lshape_${scale}_${pipeline}
+      -DARGS=--pipeline\;${pipeline}\;--fit -P ${CMAKE_CURRENT_SOURCE_DIR}/same_patches.cmake)
+  endforeach()
+endforeach()
+add_test(NAME cli_regression_quad_1e308_not_zero_area COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${REG}/quad_1e308.off
+  -DARGS=check\;--json -DEXPECT_RC=0 -DEXPECT_TEXT=\"degenerate_faces\":\ 0 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_regression_feature_index_beyond_32_bits COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${REG}/lshape.off -DEXPECT_RC=2 -DEXPECT_TEXT=line\ 2:\ vertex\ index\ 4294967296\ is\ out\ of\ range
+  -DARGS=partition\;--pipeline\;pf\;--set\;features=${REG}/feature_index_beyond_32_bits.txt\;--out\;${OUT}/p
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_regression_feature_file_is_a_directory COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${REG}/lshape.off -DEXPECT_RC=2 -DEXPECT_TEXT=is\ a\ directory
+  -DARGS=partition\;--pipeline\;pf\;--set\;features=${REG}\;--out\;${OUT}/p
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -20,6 +20,7 @@
 #define QUADPART_CUT_GEODESIC_DISTANCES_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/quad_topology.h>
 
 #include <cmath>
@@ -35,16 +36,36 @@ namespace quadpart {
 //! Distance of a vertex that no source reaches (another component).
 constexpr double unreachable_distance = std::numeric_limits<double>::infinity();
 
-//! Per edge of `m`, the Euclidean length of the edge (#E entries).
-inline std::vector<double> compute_edge_lengths(const Quad_mesh& m) {
+namespace internal {
+//! Per edge, its length times `scale` (a power of two), computed on the scaled points.
+inline std::vector<double> scaled_edge_lengths(const Quad_mesh& m, double scale) {
   const Quad_topology& t = m.topology;
   std::vector<double> length(t.num_edges());
   for (index_t e = 0; e < t.num_edges(); ++e) {
-    const Vec3& a = m.point(t.edge_vertex(e, 0));
-    const Vec3& b = m.point(t.edge_vertex(e, 1));
+    const Vec3 a = m.point(t.edge_vertex(e, 0)) * scale;
+    const Vec3 b = m.point(t.edge_vertex(e, 1)) * scale;
     const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
     length[e] = std::sqrt(dx * dx + dy * dy + dz * dz);
   }
+  return length;
+}
+
+//! Edge lengths in the mesh's safe unit (internal/safe_scale.h): lengths whose squares
+//! neither overflow nor underflow. The mesh cut only compares distances and takes their
+//! ratios, which a power-of-two unit leaves unchanged; returns the unit in `scale`.
+inline std::vector<double> edge_lengths_in_safe_unit(const Quad_mesh& m, double& scale) {
+  scale = safe_scale(m.points);
+  return scaled_edge_lengths(m, scale);
+}
+} // namespace internal
+
+//! Per edge of `m`, the Euclidean length of the edge (#E entries); infinite when it
+//! exceeds the largest double (coordinates of opposite signs near 1e308).
+inline std::vector<double> compute_edge_lengths(const Quad_mesh& m) {
+  const double s = internal::safe_scale(m.points);
+  std::vector<double> length = internal::scaled_edge_lengths(m, s);
+  if (s != 1)
+    for (double& l : length) l /= s;
   return length;
 }
 

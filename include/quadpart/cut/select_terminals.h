@@ -57,7 +57,8 @@ inline Cut_terminals select_terminals(const Quad_mesh& m, std::vector<index_t> i
   if (k < 2) return out;
 
   // d[i][j], i < j, from the run of vertex i; mirrored for j < i.
-  const std::vector<double> length = compute_edge_lengths(m);
+  double unit = 1;  // lengths in a unit whose squares stay finite: the order of distances is kept
+  const std::vector<double> length = internal::edge_lengths_in_safe_unit(m, unit);
   std::vector<std::vector<double>> d(k, std::vector<double>(k, 0.0));
   Geodesic_distance_options options;
   options.targets = irregular;
@@ -77,7 +78,7 @@ inline Cut_terminals select_terminals(const Quad_mesh& m, std::vector<index_t> i
       if (d[i][j] > d[a][b]) { a = i; b = j; }
   out.p1 = irregular[a];
   out.p2 = irregular[b];
-  out.farthest_distance = d[a][b];
+  out.farthest_distance = d[a][b] / unit;
 
   std::vector<std::size_t> group[2];
   for (std::size_t i = 0; i < k; ++i) {

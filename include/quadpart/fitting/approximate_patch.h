@@ -149,7 +149,9 @@ inline std::vector<Vec3> approximate_boundary_curve(const std::vector<Vec3>& poi
 inline Bspline_surface approximate_patch(const Point_grid& data, const Approximation_options& options = {}) {
   internal::require_grid(data.m, data.n, data.points.size(), "approximate_patch");
   const int m = data.m, n = data.n;
-  const auto [cu, cv] = internal::control_grid_size(m, n, options);
+  // Not a structured binding: C++17 lambdas (below) cannot capture one (clang refuses).
+  const std::pair<int, int> control_grid = internal::control_grid_size(m, n, options);
+  const int cu = control_grid.first, cv = control_grid.second;
   if (cu < 4 || cv < 4) throw Invalid_parameter("approximate_patch: needs at least 4 control points per side");
   if (!(options.smoothing >= 0) || !std::isfinite(options.smoothing))
     throw Invalid_parameter("approximate_patch: smoothing must be >= 0");

@@ -15,6 +15,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/closest_point.h>
+#include <quadpart/fitting/internal/scaled_geometry.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/mesh/quad_topology.h>
 
@@ -129,6 +130,22 @@ private:
   Tree tree_;
 };
 
+inline void unscale(Deviation_statistics& d, double s) {
+  d.max = unscale(d.max, s);
+  d.rms = unscale(d.rms, s);
+  d.sum_of_squares = unscale(unscale(d.sum_of_squares, s), s);
+}
+
+inline void unscale(Deviation_report& r, double s) {
+  r.bbox_diagonal = unscale(r.bbox_diagonal, s);
+  for (Deviation_statistics* d : {&r.surface_to_mesh, &r.mesh_to_surface, &r.both}) unscale(*d, s);
+  for (Patch_deviation& p : r.patches)
+    for (Deviation_statistics* d : {&p.surface_to_mesh, &p.mesh_to_surface, &p.both}) unscale(*d, s);
+  for (std::vector<double>* v : {&r.vertex_mesh_to_surface, &r.vertex_surface_to_mesh})
+    for (double& x : *v)
+      if (x >= 0) x = unscale(x, s);  // -1: in no patch
+}
+
 inline double bbox_diagonal(const std::vector<Vec3>& points) {
   if (points.empty()) return 0;
   Vec3 lo = points[0], hi = points[0];
@@ -152,6 +169,18 @@ inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vect
     throw Invalid_parameter("compute_deviation: " + std::to_string(grids.size()) + " grids but " +
                             std::to_string(surfaces.size()) + " surfaces");
   if (options.subdivision < 2) throw Invalid_parameter("compute_deviation: subdivision must be >= 2");
+  for (std::size_t p = 0; p < surfaces.size(); ++p)
+    for (const Vec3& c : surfaces[p].control_points())
+      if (!is_finite(c))
+        throw Invalid_parameter("compute_deviation: surface " + std::to_string(p) + " has a non-finite control point");
+  // Huge or tiny coordinates: distances on the mesh scaled by a power of two, scaled back.
+  const double scale = internal::safe_scale(mesh.points);
+  if (scale != 1) {
+    Deviation_report r = compute_deviation(internal::scaled_mesh(mesh, scale), grids,
+                                           internal::scaled_surfaces(surfaces, scale), options);
+    internal::unscale(r, scale);
+    return r;
+  }
   Deviation_report rep;
   rep.bbox_diagonal = internal::bbox_diagonal(mesh.points);
   rep.patches.resize(grids.size());

@@ -297,6 +297,16 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
     throw Invalid_input("fit_bimonotone_partitions: face_partition has " + std::to_string(layout.face_partition.size()) +
                         " entries for " + std::to_string(t.num_faces()) + " faces");
 
+  // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
+  const double scale = internal::safe_scale(mesh.points);
+  if (scale != 1) {
+    Partition_surfaces r = fit_bimonotone_partitions(internal::scaled_mesh(mesh, scale), layout, options);
+    internal::unscale_surfaces(r.surfaces, scale, "fit_bimonotone_partitions");
+    for (Partition_fit& f : r.partitions)
+      for (double& x : f.residual_rms) x = internal::unscale(x, scale);
+    internal::unscale(r.deviation, scale);
+    return r;
+  }
   Partition_surfaces out;
   Deviation_report& rep = out.deviation;
   rep.bbox_diagonal = internal::bbox_diagonal(mesh.points);

@@ -59,6 +59,13 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
   const Approximation_options& ao = options.approximation;
   for (const auto& f : ao.fixed_boundary)
     if (f) throw Invalid_parameter("fit_bspline_patches: approximation.fixed_boundary is per patch and cannot be set for a layout");
+  // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
+  const double scale = internal::safe_scale(m.points);
+  if (scale != 1) {
+    Patch_surfaces r = fit_bspline_patches(internal::scaled_mesh(m, scale), layout, options);
+    internal::unscale_surfaces(r.surfaces, scale, "fit_bspline_patches");
+    return r;
+  }
   Patch_surfaces out;
   out.grids.reserve(layout.patches.size());
   out.surfaces.reserve(layout.patches.size());

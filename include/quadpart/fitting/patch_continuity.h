@@ -42,6 +42,15 @@ inline Patch_continuity measure_patch_continuity(const Quad_mesh& m, const Patch
   const Quad_topology& t = m.topology;
   if (grids.size() != layout.patches.size() || surfaces.size() != grids.size())
     throw Invalid_parameter("measure_patch_continuity: one grid and one surface per patch are needed");
+  // Huge or tiny coordinates: gaps on the mesh scaled by a power of two, scaled back.
+  const double scale = internal::safe_scale(m.points);
+  if (scale != 1) {
+    Patch_continuity c = measure_patch_continuity(internal::scaled_mesh(m, scale), layout, grids,
+                                                  internal::scaled_surfaces(surfaces, scale));
+    internal::unscale(c.g0, scale);
+    internal::unscale(c.whole_side_g0, scale);
+    return c;
+  }
   // Grid coordinates of every vertex in every patch that holds it.
   std::vector<std::unordered_map<index_t, std::pair<int, int>>> where(grids.size());
   for (std::size_t p = 0; p < grids.size(); ++p)

@@ -3,6 +3,7 @@
 #ifndef QUADPART_GEOMETRY_FACE_NORMALS_H
 #define QUADPART_GEOMETRY_FACE_NORMALS_H
 
+#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/internal/analyse_soup.h>
 #include <quadpart/parameters.h>
@@ -27,11 +28,13 @@ inline std::vector<Vec3> face_normals(const Quad_mesh& m, Face_normal_mode mode 
   const Quad_topology& t = m.topology;
   std::vector<Vec3> n(t.num_faces());
   for (index_t f = 0; f < t.num_faces(); ++f) {
-    const Vec3& p0 = m.point(t.face_vertex(f, 0));
-    const Vec3& p1 = m.point(t.face_vertex(f, 1));
-    const Vec3& p2 = m.point(t.face_vertex(f, 2));
-    const Vec3& p3 = m.point(t.face_vertex(f, 3));
+    // A normal has no unit: huge or tiny quads are scaled by a power of two first
+    // (internal/safe_scale.h; a no-op for ordinary coordinates).
+    Vec3 p0 = m.point(t.face_vertex(f, 0)), p1 = m.point(t.face_vertex(f, 1)), p2 = m.point(t.face_vertex(f, 2)),
+         p3 = m.point(t.face_vertex(f, 3));
     if (internal::is_degenerate_quad(p0, p1, p2, p3)) continue;
+    const double s = internal::safe_scale({p0, p1, p2, p3});
+    if (s != 1) p0 *= s, p1 *= s, p2 *= s, p3 *= s;
     Vec3 v;
     if (mode == Face_normal_mode::diagonals) {
       v = cross(p2 - p0, p3 - p1);

@@ -8,9 +8,13 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -18,6 +22,9 @@ namespace quadpart {
 
 //! \throws Invalid_input naming the file and line for a missing file or a bad line.
 inline std::vector<std::pair<index_t, index_t>> read_feature_edges(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))  // opens, then reads nothing: not an empty file
+    throw Invalid_input("cannot read feature file '" + path + "': it is a directory");
   std::ifstream in(path);
   if (!in) throw Invalid_input("cannot open feature file '" + path + "'");
   std::vector<std::pair<index_t, index_t>> edges;
@@ -32,6 +39,11 @@ inline std::vector<std::pair<index_t, index_t>> read_feature_edges(const std::st
     if (!(ls2 >> a >> b) || (ls2 >> rest) || a < 0 || b < 0)
       throw Invalid_input("'" + path + "', line " + std::to_string(n) +
                           ": expected two 0-based vertex indices, got '" + line + "'");
+    // Beyond index_t no mesh has the vertex: refused here rather than wrapped around.
+    if (a > std::numeric_limits<index_t>::max() || b > std::numeric_limits<index_t>::max())
+      throw Invalid_input("'" + path + "', line " + std::to_string(n) + ": vertex index " +
+                          std::to_string(std::max(a, b)) + " is out of range (at most " +
+                          std::to_string(std::numeric_limits<index_t>::max()) + ")");
     edges.emplace_back(static_cast<index_t>(a), static_cast<index_t>(b));
   }
   return edges;

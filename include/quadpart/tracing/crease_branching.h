@@ -9,6 +9,7 @@
 #define QUADPART_TRACING_CREASE_BRANCHING_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/quad_topology.h>
 
 #include <cmath>
@@ -37,8 +38,12 @@ public:
 
   bool branches(const Quad_mesh& m, index_t h_in, index_t h_out) const {
     const Quad_topology& t = m.topology;
-    Vec3 a = m.point(t.target(h_in)) - m.point(t.origin(h_in));
-    Vec3 b = m.point(t.target(h_out)) - m.point(t.origin(h_out));
+    // The turning angle has no unit: huge or tiny edges are scaled by a power of two.
+    const Vec3 &p = m.point(t.origin(h_in)), &q = m.point(t.target(h_in)), &r = m.point(t.origin(h_out)),
+               &u = m.point(t.target(h_out));
+    const double s = internal::safe_scale({p, q, r, u});
+    Vec3 a = q * s - p * s;
+    Vec3 b = u * s - r * s;
     double la = norm(a), lb = norm(b);
     if (la == 0.0 || lb == 0.0) return false;
     // angle > T_psi  <=>  cos(angle) < cos(T_psi)

@@ -1,0 +1,27 @@
+# libFuzzer targets (test/fuzz/README.md), built with -DQUADPART_FUZZ=ON by clang in a
+# build folder of their own (.ci/fuzz):
+#   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DQUADPART_FUZZ=ON \
+#         -DQUADPART_BUILD_TESTS=OFF -DQUADPART_BUILD_EXAMPLES=OFF -DQUADPART_BUILD_BENCHMARKS=OFF
+# CTest replays each seed corpus and the regression inputs (fuzz_replay_<target>).
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "QUADPART_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+endif()
+find_package(nlohmann_json 3 REQUIRED)  # the command-line tool's pieces the targets reuse
+
+set(QUADPART_FUZZ_TARGETS read_mesh pipelines feature_edges parameters)
+set(QUADPART_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined)
+foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE quadpart::quadpart nlohmann_json::nlohmann_json)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  # -O1 -g whatever the build type: sanitizer reports with lines, and fast enough to fuzz.
+  target_compile_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer -O1 -g)
+  target_link_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS})
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  endif()
+  # -runs=0: run every input of the folders once, then stop.
+  add_test(NAME fuzz_replay_${target} COMMAND fuzz_${target} -runs=0 -timeout=10 -rss_limit_mb=2048 ${inputs})
+endforeach()
