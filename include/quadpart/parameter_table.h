@@ -169,7 +169,8 @@ private:
         char* end = nullptr;
         errno = 0;
         double x = std::strtod(v.c_str(), &end);
-        if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x)) bad("not a finite number");
+        // The whole value must parse: an embedded NUL is not the end (found by fuzzing).
+        if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE || !std::isfinite(x)) bad("not a finite number");
         if (x < p.min || x > p.max)
           bad("outside [" + std::to_string(p.min) + ", " + std::to_string(p.max) + "] (" + p.unit + ")");
         break;
@@ -178,7 +179,7 @@ private:
         char* end = nullptr;
         errno = 0;
         long long x = std::strtoll(v.c_str(), &end, 10);
-        if (v.empty() || *end != '\0' || errno == ERANGE) bad("not an integer");
+        if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE) bad("not an integer");
         if (static_cast<double>(x) < p.min || static_cast<double>(x) > p.max)
           bad("outside [" + std::to_string(static_cast<long long>(p.min)) + ", " +
               std::to_string(static_cast<long long>(p.max)) + "]");
@@ -193,6 +194,7 @@ private:
         break;
       case Parameter_kind::path:
         if (v.empty()) bad("empty path");
+        if (v.find('\0') != std::string::npos) bad("a NUL character in the path");
         break;
     }
   }

@@ -71,6 +71,13 @@ foreach(pipeline mcg emg sc pf enum bimonotone)
       -DARGS=--pipeline\;${pipeline}\;--fit -P ${CMAKE_CURRENT_SOURCE_DIR}/same_patches.cmake)
   endforeach()
 endforeach()
+# Found by fuzz_pipelines: sliver triangles of the scaled mesh made CGAL's closest point NaN.
+foreach(pipeline emg pf)
+  add_test(NAME cli_regression_box_sliver_triangles_${pipeline}_fit COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+    -DMESH=${REG}/box_sliver_triangles.off -DEXPECT_RC=0 -DEXPECT_TEXT=B-spline\ surfaces
+    -DARGS=partition\;--pipeline\;${pipeline}\;--fit\;--out\;${OUT}/reg_sliver_${pipeline}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endforeach()
 add_test(NAME cli_regression_quad_1e308_not_zero_area COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${REG}/quad_1e308.off
   -DARGS=check\;--json -DEXPECT_RC=0 -DEXPECT_TEXT=\"degenerate_faces\":\ 0 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli_regression_feature_index_beyond_32_bits COMMAND ${CMAKE_COMMAND} -DQP=${QP}

@@ -98,7 +98,18 @@ public:
   Mesh_distance(const Quad_mesh& mesh, Quad_split split) : points_(mesh.points) {
     const Quad_topology& t = mesh.topology;
     auto P = [&](index_t v) { const Vec3& p = mesh.points[v]; return K::Point_3(p.x, p.y, p.z); };
+    // Triangles of (nearly) zero area are left out: CGAL's closest point on a triangle
+    // whose squared area underflows is NaN, and its exact predicates then raise SIGFPE
+    // (found by fuzzing, issue 15). Left out: area below 1e-12 of the squared longest
+    // edge, or a squared double area below 2^-900 (the points are scaled so that the
+    // largest coordinate is at least 2^-64, see compute_deviation); the other split of
+    // the quad and the neighbours cover what such a sliver holds.
     auto add = [&](index_t a, index_t b, index_t c) {
+      const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c];
+      const Vec3 n = cross(pb - pa, pc - pa);
+      const double longest = std::max({dot(pb - pa, pb - pa), dot(pc - pb, pc - pb), dot(pa - pc, pa - pc)});
+      const double nn = dot(n, n);
+      if (!(nn > 0x1p-900) || nn <= 1e-24 * longest * longest) return;
       K::Triangle_3 tri(P(a), P(b), P(c));
       if (!tri.is_degenerate()) triangles_.push_back(tri);
     };
@@ -174,7 +185,8 @@ inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vect
       if (!is_finite(c))
         throw Invalid_parameter("compute_deviation: surface " + std::to_string(p) + " has a non-finite control point");
   // Huge or tiny coordinates: distances on the mesh scaled by a power of two, scaled back.
-  const double scale = internal::safe_scale(mesh.points);
+  // Distances to triangles raise coordinates to the fourth power: the limit is 2^64.
+  const double scale = internal::safe_scale(mesh.points, 64);
   if (scale != 1) {
     Deviation_report r = compute_deviation(internal::scaled_mesh(mesh, scale), grids,
                                            internal::scaled_surfaces(surfaces, scale), options);

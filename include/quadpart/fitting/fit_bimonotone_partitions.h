@@ -298,7 +298,7 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
                         " entries for " + std::to_string(t.num_faces()) + " faces");
 
   // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
-  const double scale = internal::safe_scale(mesh.points);
+  const double scale = internal::safe_scale(mesh.points, 64);  // 64: distances to triangles (deviation.h)
   if (scale != 1) {
     Partition_surfaces r = fit_bimonotone_partitions(internal::scaled_mesh(mesh, scale), layout, options);
     internal::unscale_surfaces(r.surfaces, scale, "fit_bimonotone_partitions");

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <iterator>
 
 namespace quadpart {
 namespace internal {
@@ -28,17 +29,19 @@ double max_abs_coordinate(Iterator first, Iterator last) {
 }
 
 //! The power of two s that brings `max_abs` into [1/2, 1) when it lies outside
-//! [2^-256, 2^256]; 1 otherwise (and for 0).
-inline double safe_scale_for(double max_abs) {
-  if (max_abs == 0 || (max_abs >= 0x1p-256 && max_abs <= 0x1p256)) return 1.0;
+//! [2^-limit, 2^limit]; 1 otherwise (and for 0). The default limit suits products of
+//! two coordinates (and a few more); code raising coordinates to the fourth power, like
+//! the distances to triangles of fitting/deviation.h, asks for a smaller one.
+inline double safe_scale_for(double max_abs, int limit = 256) {
+  if (max_abs == 0 || (max_abs >= std::ldexp(1.0, -limit) && max_abs <= std::ldexp(1.0, limit))) return 1.0;
   int e = 0;
   std::frexp(max_abs, &e);  // max_abs = f 2^e, f in [1/2, 1)
   return std::ldexp(1.0, std::min(-e, 1023));  // 2^1023 at most: the subnormals end near 2^-51
 }
 
 template <typename Container>
-double safe_scale(const Container& points) {
-  return safe_scale_for(max_abs_coordinate(std::begin(points), std::end(points)));
+double safe_scale(const Container& points, int limit = 256) {
+  return safe_scale_for(max_abs_coordinate(std::begin(points), std::end(points)), limit);
 }
 
 inline double safe_scale(std::initializer_list<Vec3> points) {
