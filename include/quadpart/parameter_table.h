@@ -92,6 +92,22 @@ inline const std::vector<Parameter_spec>& parameter_table() {
   return table;
 }
 
+namespace internal {
+//! `text` with control characters shown as \xNN: a NUL would end an error message.
+inline std::string printable(const std::string& text) {
+  std::string shown;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c != 0x7f) {
+      shown += static_cast<char>(c);
+    } else {
+      const char hex[] = "0123456789abcdef";
+      shown += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+  }
+  return shown;
+}
+} // namespace internal
+
 inline const Parameter_spec* find_parameter(const std::string& key) {
   for (const Parameter_spec& p : parameter_table())
     if (p.key == key) return &p;
@@ -105,7 +121,9 @@ public:
   //! that does not parse or lies outside the key's range.
   void set(const std::string& key, const std::string& value) {
     const Parameter_spec* p = find_parameter(key);
-    if (!p) throw Invalid_parameter("unknown parameter '" + key + "' (see 'quadpart partition --help' for the keys)");
+    if (!p)
+      throw Invalid_parameter("unknown parameter '" + internal::printable(key) +
+                              "' (see 'quadpart partition --help' for the keys)");
     validate(*p, value);
     values_[key] = value;
   }
@@ -113,7 +131,7 @@ public:
   void set(const std::string& assignment) {
     auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw Invalid_parameter("expected key=value, got '" + assignment + "'");
+      throw Invalid_parameter("expected key=value, got '" + internal::printable(assignment) + "'");
     set(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
   bool is_set(const std::string& key) const { return values_.count(key) != 0; }
@@ -162,7 +180,7 @@ public:
 private:
   static void validate(const Parameter_spec& p, const std::string& v) {
     auto bad = [&](const std::string& why) {
-      throw Invalid_parameter("bad value '" + v + "' for parameter '" + p.key + "': " + why);
+      throw Invalid_parameter("bad value '" + internal::printable(v) + "' for parameter '" + p.key + "': " + why);
     };
     switch (p.kind) {
       case Parameter_kind::real: {

@@ -6,14 +6,13 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "QUADPART_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
-find_package(nlohmann_json 3 REQUIRED)  # the command-line tool's pieces the targets reuse
+find_package(nlohmann_json 3 REQUIRED)  # the command-line tool's report helpers (fuzz_parameters)
 
 set(QUADPART_FUZZ_TARGETS read_mesh pipelines feature_edges parameters)
 set(QUADPART_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined)
 foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
-  target_link_libraries(fuzz_${target} PRIVATE quadpart::quadpart nlohmann_json::nlohmann_json)
-  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  target_link_libraries(fuzz_${target} PRIVATE quadpart::quadpart)
   # -O1 -g whatever the build type: sanitizer reports with lines, and fast enough to fuzz.
   target_compile_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
                          -fno-omit-frame-pointer -O1 -g)
@@ -25,3 +24,7 @@ foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
   # -runs=0: run every input of the folders once, then stop.
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_${target} -runs=0 -timeout=10 -rss_limit_mb=2048 ${inputs})
 endforeach()
+# report.json `parameters` as the command-line tool writes it.
+target_sources(fuzz_parameters PRIVATE ${PROJECT_SOURCE_DIR}/examples/quadpart/cli_common.cpp)
+target_include_directories(fuzz_parameters PRIVATE ${PROJECT_SOURCE_DIR}/examples/quadpart)
+target_link_libraries(fuzz_parameters PRIVATE nlohmann_json::nlohmann_json)

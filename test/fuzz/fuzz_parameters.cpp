@@ -4,7 +4,7 @@
 // and Pipeline::set on the three thesis pipelines. Invalid_parameter is the answer.
 #include "fuzz_common.h"
 
-#include "cli_common.h"  // report.json `parameters` (examples/)
+#include "cli_common.h"  // report.json `parameters` (examples/quadpart/cli_common.cpp)
 
 #include <quadpart/exceptions.h>
 #include <quadpart/parameter_table.h>

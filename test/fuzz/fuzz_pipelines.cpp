@@ -1,20 +1,30 @@
 // Fuzz target (b): bytes -> a small quad soup (fuzz_soup.h) -> make_quad_mesh -> one
-// pipeline as `quadpart partition` runs it (mcg, emg, sc, pf, enum with small limits,
-// bimonotone) -> B-spline fitting -> IGES and STEP into memory.
+// pipeline with the library calls and default parameters `quadpart partition` uses
+// (mcg, emg, sc, pf, enum with small limits, bimonotone) -> B-spline fitting, deviation
+// and continuity -> IGES and STEP into memory.
 //   byte 0: pipeline (% 6); byte 1: bit 0 fit, bit 1 fit=approximate, bit 2 search=random;
 //   then the soup (fuzz_soup.h).
 // Invalid_input / Invalid_parameter are answers; any other exception, a signal, a leak,
 // a hang or a failed property is a finding.
 #include "fuzz_soup.h"
-#include "partition_command.h"  // the command-line tool's pipeline runner (examples/)
 
 #include <quadpart/exceptions.h>
+#include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
+#include <quadpart/fitting/fit_bspline_patches.h>
+#include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
+#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
+#include <quadpart/partition_cut_and_merge.h>
+#include <quadpart/partition_path_flipping.h>
+#include <quadpart/tracing/trace_motorcycle_graph.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace {
@@ -46,17 +56,34 @@ void run(const std::uint8_t* data, std::size_t size) {
     }
     return;
   }
-  Parameter_values params;
-  if (pipeline == "enum") {  // small limits: one input stays well below the hang timeout
-    params.set("max_graphs", "2000");
-    params.set("time_limit_s", "2");
-  }
-  if (pipeline == "pf" && (flags & 4)) params.set("search", "random");
+  Motorcycle_graph graph;
+  Patch_layout layout;
   const std::vector<double> theta = dihedral_angles(m);
-  cli::Partition_result r = cli::run_motorcycle_pipeline(m, theta, pipeline, params);
-  const Patch_layout& L = r.layout;
+  if (pipeline == "mcg") {
+    graph = trace_motorcycle_graph(m);
+  } else if (pipeline == "emg") {
+    graph = trace_motorcycle_graph(m, {}, Constant_speed{}, Crease_branching());
+  } else if (pipeline == "sc") {
+    graph = trace_motorcycle_graph(m, {}, Speed_control(theta, 0.01));
+  } else if (pipeline == "pf") {
+    Path_flipping_partition_options o;
+    if (flags & 4) o.search = Pf_search::random;
+    Path_flipping_partition r = partition_path_flipping(m, o);
+    graph = std::move(r.graph);
+    layout = std::move(r.layout);
+  } else {
+    Cut_and_merge_options o;  // small limits: one input stays well below the hang timeout
+    o.max_graphs = 2000;
+    o.time_limit_s = 2;
+    Cut_and_merge_partition r = partition_cut_and_merge(m, o);
+    graph = std::move(r.graph);
+    layout = std::move(r.layout);
+  }
+  if (pipeline == "mcg" || pipeline == "emg" || pipeline == "sc") layout = compute_patch_layout(m, graph);
+  const double cost = global_path_cost(graph, m.topology, theta, Path_cost_parameters{});
+  const Patch_layout& L = layout;
   check_face_ids(L.face_patch, m.topology.num_faces(), L.num_patches());
-  fuzz::require(std::isfinite(r.global_cost), "G_W finite");
+  fuzz::require(std::isfinite(cost), "G_W finite");
   if (fit && L.checks.all()) {
     Fit_options fo;
     fo.method = approximate ? Fit_method::approximate : Fit_method::interpolate;
