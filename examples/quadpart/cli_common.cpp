@@ -11,6 +11,10 @@
 
 namespace cli {
 
+std::string json_text(const nlohmann::ordered_json& j) {
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
 void make_directory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -19,7 +23,7 @@ void make_directory(const std::string& dir) {
 }
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {
-  quadpart::internal::write_file_atomically(path, [&](std::ostream& out) { out << j.dump(2) << '\n'; });
+  quadpart::internal::write_file_atomically(path, [&](std::ostream& out) { out << json_text(j) << '\n'; });
 }
 
 //! report.json `input` (doc/command_line.md), shared by every pipeline.

@@ -16,6 +16,10 @@ namespace cli {
 
 void make_directory(const std::string& dir);
 
+//! `j` indented by 2; bytes of strings that are not UTF-8 (paths are bytes) become U+FFFD
+//! instead of an exception (found by fuzzing: `--set features=` a non-UTF-8 path).
+std::string json_text(const nlohmann::ordered_json& j);
+
 void write_json(const std::string& path, const nlohmann::ordered_json& j);
 
 //! report.json `input` (doc/command_line.md), shared by every pipeline.

@@ -106,7 +106,7 @@ int run_check(const std::string& path, bool json) {
     ordered_json j;
     j["file"] = path;
     j.update(report_json(r));
-    std::cout << j.dump(2) << std::endl;
+    std::cout << cli::json_text(j) << std::endl;
   } else {
     print_report_text(path, r);
   }

@@ -88,3 +88,5 @@ add_test(NAME cli_regression_feature_file_is_a_directory COMMAND ${CMAKE_COMMAND
   -DMESH=${REG}/lshape.off -DEXPECT_RC=2 -DEXPECT_TEXT=is\ a\ directory
   -DARGS=partition\;--pipeline\;pf\;--set\;features=${REG}\;--out\;${OUT}/p
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_regression_non_utf8_paths COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/non_utf8_paths.sh ${QP}
+  ${REG}/lshape.off ${OUT})

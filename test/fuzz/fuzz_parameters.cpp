@@ -68,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         values.require_used_by(pipeline, fit);
       } catch (const Invalid_parameter&) {
       }
-      (void)cli::parameters_json(values, pipeline, fit).dump();
+      (void)cli::json_text(cli::parameters_json(values, pipeline, fit));  // as report.json is written
     }
   return 0;
 }
