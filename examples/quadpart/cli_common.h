@@ -20,6 +20,10 @@ namespace cli {
 
 void make_directory(const std::string& dir);
 
+//! `j` indented by 2; bytes of strings that are not UTF-8 (paths are bytes) become U+FFFD
+//! instead of an exception (found by fuzzing: `--set features=` a non-UTF-8 path).
+std::string json_text(const nlohmann::ordered_json& j);
+
 //! An indented JSON file (report.json, base_complex.json).
 void write_json(const std::string& path, const nlohmann::ordered_json& j);
 

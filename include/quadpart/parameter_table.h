@@ -94,6 +94,22 @@ inline const std::vector<Parameter_spec>& parameter_table() {
   return table;
 }
 
+namespace internal {
+//! `text` with control characters shown as \xNN: a NUL would end an error message.
+inline std::string printable(const std::string& text) {
+  std::string shown;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c != 0x7f) {
+      shown += static_cast<char>(c);
+    } else {
+      const char hex[] = "0123456789abcdef";
+      shown += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
+  }
+  return shown;
+}
+} // namespace internal
+
 inline const Parameter_spec* find_parameter(const std::string& key) {
   for (const Parameter_spec& p : parameter_table())
     if (p.key == key) return &p;
@@ -107,7 +123,9 @@ public:
   //! that does not parse or lies outside the key's range.
   void set(const std::string& key, const std::string& value) {
     const Parameter_spec* p = find_parameter(key);
-    if (!p) throw Invalid_parameter("unknown parameter '" + key + "' (see 'quadpart partition --help' for the keys)");
+    if (!p)
+      throw Invalid_parameter("unknown parameter '" + internal::printable(key) +
+                              "' (see 'quadpart partition --help' for the keys)");
     validate(*p, value);
     values_[key] = value;
   }
@@ -115,7 +133,7 @@ public:
   void set(const std::string& assignment) {
     auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw Invalid_parameter("expected key=value, got '" + assignment + "'");
+      throw Invalid_parameter("expected key=value, got '" + internal::printable(assignment) + "'");
     set(assignment.substr(0, eq), assignment.substr(eq + 1));
   }
   bool is_set(const std::string& key) const { return values_.count(key) != 0; }
@@ -164,14 +182,15 @@ public:
 private:
   static void validate(const Parameter_spec& p, const std::string& v) {
     auto bad = [&](const std::string& why) {
-      throw Invalid_parameter("bad value '" + v + "' for parameter '" + p.key + "': " + why);
+      throw Invalid_parameter("bad value '" + internal::printable(v) + "' for parameter '" + p.key + "': " + why);
     };
     switch (p.kind) {
       case Parameter_kind::real: {
         char* end = nullptr;
         errno = 0;
         double x = std::strtod(v.c_str(), &end);
-        if (v.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x)) bad("not a finite number");
+        // The whole value must parse: an embedded NUL is not the end (found by fuzzing).
+        if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE || !std::isfinite(x)) bad("not a finite number");
         if (x < p.min || x > p.max)
           bad("outside [" + std::to_string(p.min) + ", " + std::to_string(p.max) + "] (" + p.unit + ")");
         break;
@@ -180,7 +199,7 @@ private:
         char* end = nullptr;
         errno = 0;
         long long x = std::strtoll(v.c_str(), &end, 10);
-        if (v.empty() || *end != '\0' || errno == ERANGE) bad("not an integer");
+        if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE) bad("not an integer");
         if (static_cast<double>(x) < p.min || static_cast<double>(x) > p.max)
           bad("outside [" + std::to_string(static_cast<long long>(p.min)) + ", " +
               std::to_string(static_cast<long long>(p.max)) + "]");
@@ -195,6 +214,7 @@ private:
         break;
       case Parameter_kind::path:
         if (v.empty()) bad("empty path");
+        if (v.find('\0') != std::string::npos) bad("a NUL character in the path");
         break;
     }
   }

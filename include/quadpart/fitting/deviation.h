@@ -15,6 +15,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/closest_point.h>
+#include <quadpart/fitting/internal/scaled_geometry.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/mesh/quad_topology.h>
 
@@ -97,7 +98,18 @@ public:
   Mesh_distance(const Quad_mesh& mesh, Quad_split split) : points_(mesh.points) {
     const Quad_topology& t = mesh.topology;
     auto P = [&](index_t v) { const Vec3& p = mesh.points[v]; return K::Point_3(p.x, p.y, p.z); };
+    // Triangles of (nearly) zero area are left out: CGAL's closest point on a triangle
+    // whose squared area underflows is NaN, and its exact predicates then raise SIGFPE
+    // (found by fuzzing, issue 15). Left out: area below 1e-12 of the squared longest
+    // edge, or a squared double area below 2^-900 (the points are scaled so that the
+    // largest coordinate is at least 2^-64, see compute_deviation); the other split of
+    // the quad and the neighbours cover what such a sliver holds.
     auto add = [&](index_t a, index_t b, index_t c) {
+      const Vec3 &pa = mesh.points[a], &pb = mesh.points[b], &pc = mesh.points[c];
+      const Vec3 n = cross(pb - pa, pc - pa);
+      const double longest = std::max({dot(pb - pa, pb - pa), dot(pc - pb, pc - pb), dot(pa - pc, pa - pc)});
+      const double nn = dot(n, n);
+      if (!(nn > 0x1p-900) || nn <= 1e-24 * longest * longest) return;
       K::Triangle_3 tri(P(a), P(b), P(c));
       if (!tri.is_degenerate()) triangles_.push_back(tri);
     };
@@ -129,6 +141,22 @@ private:
   Tree tree_;
 };
 
+inline void unscale(Deviation_statistics& d, double s) {
+  d.max = unscale(d.max, s);
+  d.rms = unscale(d.rms, s);
+  d.sum_of_squares = unscale(unscale(d.sum_of_squares, s), s);
+}
+
+inline void unscale(Deviation_report& r, double s) {
+  r.bbox_diagonal = unscale(r.bbox_diagonal, s);
+  for (Deviation_statistics* d : {&r.surface_to_mesh, &r.mesh_to_surface, &r.both}) unscale(*d, s);
+  for (Patch_deviation& p : r.patches)
+    for (Deviation_statistics* d : {&p.surface_to_mesh, &p.mesh_to_surface, &p.both}) unscale(*d, s);
+  for (std::vector<double>* v : {&r.vertex_mesh_to_surface, &r.vertex_surface_to_mesh})
+    for (double& x : *v)
+      if (x >= 0) x = unscale(x, s);  // -1: in no patch
+}
+
 inline double bbox_diagonal(const std::vector<Vec3>& points) {
   if (points.empty()) return 0;
   Vec3 lo = points[0], hi = points[0];
@@ -152,6 +180,19 @@ inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vect
     throw Invalid_parameter("compute_deviation: " + std::to_string(grids.size()) + " grids but " +
                             std::to_string(surfaces.size()) + " surfaces");
   if (options.subdivision < 2) throw Invalid_parameter("compute_deviation: subdivision must be >= 2");
+  for (std::size_t p = 0; p < surfaces.size(); ++p)
+    for (const Vec3& c : surfaces[p].control_points())
+      if (!is_finite(c))
+        throw Invalid_parameter("compute_deviation: surface " + std::to_string(p) + " has a non-finite control point");
+  // Huge or tiny coordinates: distances on the mesh scaled by a power of two, scaled back.
+  // Distances to triangles raise coordinates to the fourth power: the limit is 2^64.
+  const double scale = internal::safe_scale(mesh.points, 64);
+  if (scale != 1) {
+    Deviation_report r = compute_deviation(internal::scaled_mesh(mesh, scale), grids,
+                                           internal::scaled_surfaces(surfaces, scale), options);
+    internal::unscale(r, scale);
+    return r;
+  }
   Deviation_report rep;
   rep.bbox_diagonal = internal::bbox_diagonal(mesh.points);
   rep.patches.resize(grids.size());
