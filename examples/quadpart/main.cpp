@@ -100,7 +100,10 @@ void print_report_text(const std::string& file, const Quad_mesh_report& r) {
 }
 
 int run_check(const std::string& path, bool json) {
-  Polygon_soup soup = read_polygon_soup(path);  // Invalid_input for missing/unreadable
+  // Polygons are read so that the report counts them; the check then refuses them.
+  Read_options options;
+  options.allow_polygons = true;
+  Polygon_soup soup = read_polygon_soup(path, options);  // Invalid_input for missing/unreadable/malformed
   Quad_mesh_report r = check_quad_mesh(soup);
   if (json) {
     ordered_json j;

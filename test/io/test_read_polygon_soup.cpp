@@ -56,7 +56,13 @@ BOOST_AUTO_TEST_CASE(non_finite_coordinates_in_files_name_the_vertex) {
 
 BOOST_AUTO_TEST_CASE(triangle_in_a_file_names_the_face) {
   std::string path = write_text("triangle.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n4 0 1 2 3\n3 1 4 2\n");
-  Quad_mesh_report r = check_quad_mesh(read_polygon_soup(path));
+  // Refused while reading (quads only by default), naming the face, its line and the option.
+  BOOST_TEST(throws_naming(path, "line 9: face 1 has 3 vertices"));
+  BOOST_TEST(throws_naming(path, "refine=linear"));
+  // Read as polygons, the check names it.
+  Read_options polygons;
+  polygons.allow_polygons = true;
+  Quad_mesh_report r = check_quad_mesh(read_polygon_soup(path, polygons));
   BOOST_TEST(!r.valid);
   BOOST_TEST(r.message.find("face 1") != std::string::npos);
 }
