@@ -37,3 +37,8 @@ target_compile_definitions(bench_bimonotone_pci PRIVATE QUADPART_DATA_DIR="${QUA
 add_executable(bench_cut_and_merge bench_cut_and_merge.cpp)
 target_link_libraries(bench_cut_and_merge PRIVATE quadpart::quadpart)
 target_compile_definitions(bench_cut_and_merge PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")
+
+# Reading OFF/OBJ/PLY (issue "Hostile input and input at scale"): MB/s against CGAL's reader.
+add_executable(bench_read bench_read.cpp)
+target_link_libraries(bench_read PRIVATE quadpart::quadpart)
+target_compile_definitions(bench_read PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")

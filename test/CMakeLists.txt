@@ -60,5 +60,6 @@ add_test(NAME all_suites_listed COMMAND ${CMAKE_COMMAND}
 
 if(QUADPART_BUILD_EXAMPLES)
   add_subdirectory(cli)
+  add_subdirectory(hostile)
 endif()
 add_subdirectory(install_consumer)

@@ -6,16 +6,81 @@
 #include <quadpart/io/write_polygon_soup.h>
 #include <quadpart/mesh/make_quad_meshes.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace cli {
 
-void make_directory(const std::string& dir) {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string writable_problem(const fs::path& dir) {
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) return std::strerror(errno);
+  return {};
+}
+
+} // namespace
+
+void check_output_folder(const std::string& dir) {
+  if (dir.empty()) throw Output_location_error("the output folder is an empty path");
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw quadpart::Error("cannot create output folder '" + dir + "': " + ec.message());
+  fs::path p(dir);
+  fs::file_status st = fs::status(p, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) throw Output_location_error("'" + dir + "' exists and is not a folder");
+    std::string why = writable_problem(p);
+    if (!why.empty()) throw Output_location_error("output folder '" + dir + "' is not writable: " + why);
+    return;
+  }
+  // The nearest existing ancestor must be a writable folder.
+  for (fs::path a = p.parent_path();; a = a.parent_path()) {
+    if (a.empty()) a = ".";
+    fs::file_status sa = fs::status(a, ec);
+    if (!fs::exists(sa)) {
+      if (a == "." || a == a.root_path()) return;
+      continue;
+    }
+    if (!fs::is_directory(sa))
+      throw Output_location_error("cannot create output folder '" + dir + "': '" + a.string() + "' is a file");
+    std::string why = writable_problem(a);
+    if (!why.empty())
+      throw Output_location_error("cannot create output folder '" + dir + "': '" + a.string() + "' is not writable: " + why);
+    return;
+  }
+}
+
+void check_output_file(const std::string& file) {
+  if (file.empty()) throw Output_location_error("the output file is an empty path");
+  std::error_code ec;
+  fs::path p(file);
+  if (fs::is_directory(fs::status(p, ec))) throw Output_location_error("'" + file + "' is a folder, not a file");
+  fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  fs::file_status sp = fs::status(parent, ec);
+  if (!fs::exists(sp)) throw Output_location_error("cannot write '" + file + "': folder '" + parent.string() + "' does not exist");
+  if (!fs::is_directory(sp)) throw Output_location_error("cannot write '" + file + "': '" + parent.string() + "' is a file");
+  std::string why = writable_problem(parent);
+  if (!why.empty()) throw Output_location_error("cannot write '" + file + "': folder '" + parent.string() + "' is not writable: " + why);
+}
+
+void make_directory(const std::string& dir) {
+  check_output_folder(dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw Output_location_error("cannot create output folder '" + dir + "': " +
+                                (ec ? ec.message() : std::string("not a folder")));
+  // Permissions can pass the checks above and still refuse (read-only file systems, ACLs).
+  const std::string probe = (fs::path(dir) / (".quadpart-probe." + std::to_string(::getpid()))).string();
+  int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw Output_location_error("output folder '" + dir + "' is not writable: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j) {

@@ -2,6 +2,7 @@
 #ifndef QUADPART_CLI_COMMON_H
 #define QUADPART_CLI_COMMON_H
 
+#include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
@@ -14,6 +15,23 @@
 
 namespace cli {
 
+//! The output location cannot be used (exit 2, doc/command_line.md): `--out` names a
+//! file, lies under a file, or is not writable.
+class Output_location_error : public quadpart::Error {
+public:
+  using quadpart::Error::Error;
+};
+
+//! Before any work: `dir` is a writable folder, or can be created as one. Throws
+//! `Output_location_error` with the reason.
+void check_output_folder(const std::string& dir);
+
+//! Before any work: `file` can be written (its folder exists and is writable, it is
+//! not a folder). Throws `Output_location_error` with the reason.
+void check_output_file(const std::string& file);
+
+//! Creates `dir` (and its parents) and checks that a file can be created in it.
+//! Throws `Output_location_error` with the reason.
 void make_directory(const std::string& dir);
 
 void write_json(const std::string& path, const nlohmann::ordered_json& j);

@@ -152,6 +152,7 @@ Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& d
 }
 
 int run_base_complex(const std::string& path, const std::string& dir) {
+  cli::check_output_folder(dir);
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
   double read_ms = ms_since(t0);
@@ -170,6 +171,7 @@ int run_base_complex(const std::string& path, const std::string& dir) {
 }
 
 int run_generate(const std::string& shape, const std::string& file, int k) {
+  cli::check_output_file(file);
   Polygon_soup soup = cli::generate_shape(shape, k);
   cli::write_off(file, soup);
   Quad_mesh_report r = check_quad_mesh(soup);
@@ -248,6 +250,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const Not_available& e) {
     std::cerr << "quadpart: " << e.what() << std::endl;
+    return 2;
+  } catch (const cli::Output_location_error& e) {
+    std::cerr << "quadpart: unusable output location: " << e.what() << std::endl;
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "quadpart: internal error: " << e.what() << std::endl;

@@ -202,6 +202,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Parameter_values params;
   for (const std::string& s : sets) params.set(s);
   params.require_used_by(pipeline, fit);
+  check_output_folder(dir);  // before any work: exit 2 naming the reason
   if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir);
 
   auto t0 = Clock::now();

@@ -32,7 +32,8 @@ namespace internal {
 class Mesh_file {
 public:
   explicit Mesh_file(const std::string& path) : path_(path) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a FIFO without a writer must not hang (it reads as empty).
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) {
       const int err = errno;
       throw Invalid_input("cannot open '" + path + "': " +
@@ -43,6 +44,7 @@ public:
       ::close(fd);
       throw Invalid_input("cannot open '" + path + "': it is a directory, not a mesh file");
     }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
       size_ = static_cast<std::size_t>(st.st_size);
       void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);

@@ -43,6 +43,7 @@ struct Ply_property {
   std::string name;
   bool list = false;
   Ply_type count_type = Ply_type::u8, type = Ply_type::f32;
+  int role = -1;  // 0, 1, 2: x, y, z of `vertex`; 3: the index list of `face`; -1: skipped
 };
 struct Ply_element {
   std::string name;
@@ -134,19 +135,25 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
 
   // Which element and property hold what we read.
   long long nv = 0;
-  for (const Ply_element& e : elements)
+  for (Ply_element& e : elements)
     if (e.name == "vertex") {
       int found = 0;
-      for (const Ply_property& p : e.properties)
-        if (!p.list && (p.name == "x" || p.name == "y" || p.name == "z")) ++found;
+      for (Ply_property& p : e.properties)
+        if (!p.list && (p.name == "x" || p.name == "y" || p.name == "z")) {
+          p.role = p.name[0] - 'x';
+          ++found;
+        }
       if (found != 3) h.fail_at(e.declared_at, "element 'vertex' lacks one of the properties x, y, z");
       nv = e.count;
     }
-  for (const Ply_element& e : elements)
+  for (Ply_element& e : elements)
     if (e.name == "face") {
       bool found = false;
-      for (const Ply_property& p : e.properties)
-        if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) found = true;
+      for (Ply_property& p : e.properties)
+        if (!found && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+          p.role = 3;
+          found = true;
+        }
       if (!found) h.fail_at(e.declared_at, "element 'face' has no list property 'vertex_indices'");
     }
 
@@ -216,21 +223,17 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
   for (element_index = 0; element_index < elements.size(); ++element_index) {
     const Ply_element& e = elements[element_index];
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    // A face element's instances are faces (several face elements append).
     if (is_vertex) soup.points.resize(static_cast<std::size_t>(e.count));
     if (is_face) soup.polygons.reserve(soup.polygons.size() + static_cast<std::size_t>(e.count));
     for (instance = 0; instance < e.count; ++instance) {
       double xyz[3] = {0, 0, 0};
       if (!binary) c.skip_space(false);
       const char* instance_at = c.pos();
-      bool face_read = false;
       for (const Ply_property& p : e.properties) {
         if (!p.list) {
           const double v = value(p.type);
-          if (is_vertex) {
-            if (p.name == "x") xyz[0] = v;
-            else if (p.name == "y") xyz[1] = v;
-            else if (p.name == "z") xyz[2] = v;
-          }
+          if (p.role >= 0) xyz[p.role] = v;
           continue;
         }
         const char* count_at = c.pos();
@@ -243,9 +246,7 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
           if (binary) c.fail_byte(static_cast<std::size_t>(count_at - base), msg);
           c.fail_at(count_at, msg);
         }
-        const bool indices = is_face && !face_read && (p.name == "vertex_indices" || p.name == "vertex_index");
-        if (indices) {
-          face_read = true;
+        if (p.role == 3) {
           const std::size_t f = static_cast<std::size_t>(instance);
           if (!allow_polygons && n != 4) {
             if (binary) c.fail_byte(static_cast<std::size_t>(count_at - base), non_quad_message(f, n));
