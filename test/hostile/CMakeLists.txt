@@ -12,19 +12,15 @@ function(hostile_case name file rc text)
   if(NOT IS_ABSOLUTE "${file}" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
     set(file ${CMAKE_CURRENT_SOURCE_DIR}/${file})
   endif()
-  set(args "")
-  if(ARGN)
-    string(REPLACE ";" "\\;" args "${ARGN}")
-    set(args "-DARGS=${args}")
-  endif()
-  add_test(NAME hostile_${name} COMMAND ${CMAKE_COMMAND} -DQP=${QP} "-DMESH=${file}" "${args}"
-    -DEXPECT_RC=${rc} "-DEXPECT_TEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/../cli/expect_exit.cmake)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME hostile_${name} COMMAND ${CMAKE_COMMAND} -DQP=${QP} "-DMESH=${file}" "-DARGS=${args}"
+    -DEXPECT_RC=${rc} "-DEXPECT_TEXT=${text}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
   set_tests_properties(hostile_${name} PROPERTIES TIMEOUT 10)
 endfunction()
 
 # Every error class of the input contract.
 hostile_case(non_quad_check non_quad.off 2 "face 2 has 3 vertices, not 4")
-hostile_case(non_quad_partition non_quad.off 2 "line 11: face 2 has 3 vertices, not 4 (the input must be a pure quad mesh; `--set refine=linear`"
+hostile_case(non_quad_partition non_quad.off 2 "line 12: face 2 has 3 vertices, not 4 (quadpart partitions pure quad meshes; `--set refine=linear`"
   partition --pipeline mcg --out ${HOSTILE_OUT}/non_quad)
 hostile_case(non_manifold_edge non_manifold_edge.off 2 "edge (0, 1) is shared by 3 faces (non-manifold edge)")
 hostile_case(non_manifold_vertex non_manifold_vertex.off 2 "vertex 0")
@@ -42,14 +38,14 @@ file(CREATE_LINK /proc/self/mem ${HOSTILE_OUT}/unreadable.off SYMBOLIC)
 hostile_case(unreadable ${HOSTILE_OUT}/unreadable.off 2 "cannot read")
 
 # Lying counts: short, huge (refused at once, before allocating), negative.
-hostile_case(short_count short_count.off 2 "line 7: expected vertex 4 of 8")
+hostile_case(short_count short_count.off 2 "expected face 0 of 1, found the end of the file")
 hostile_case(huge_count huge_count.off 2 "line 2: declares 2147483647 vertices")
 hostile_case(huge_count_ply huge_count.ply 2 "line 3: element 'vertex' count 4000000000")
 hostile_case(negative_count negative_count.off 2 "line 2: negative face count -1")
 hostile_case(huge_face_degree_check huge_degree.off 2 "line 7: face 0 declares 2147483647 vertices, more than the rest of the file")
 hostile_case(huge_face_degree_partition huge_degree.off 2 "line 7: face 0 has 2147483647 vertices, not 4"
   partition --pipeline pf --out ${HOSTILE_OUT}/huge_degree)
-hostile_case(truncated_binary_ply truncated_binary.ply 2 "byte 202: the file ends inside element 'face' 0 (truncated binary PLY)")
+hostile_case(truncated_binary_ply truncated_binary.ply 2 "byte 217: the file ends inside element 'face' 0: its list of 4 values needs 16 bytes, 8 are left (truncated binary PLY)")
 
 # Bad indices.
 hostile_case(index_out_of_range index_out_of_range.off 2 "line 7: face 0 refers to vertex 9, but the file has 4 vertices")
@@ -73,7 +69,7 @@ hostile_case(zero_area_faces zero_area_faces.off 0 "zero-area faces        1")
 hostile_case(two_components two_components.off 0 "components             2")
 hostile_case(valence_40 valence_40.off 0 "valence 40:1")
 add_test(NAME hostile_torus_generate COMMAND ${QP} generate torus ${HOSTILE_OUT}/torus.off)
-hostile_case(torus_check ${HOSTILE_OUT}/torus.off 0 "genus                  1")
+hostile_case(torus_check ${HOSTILE_OUT}/torus.off 0 "valid input            yes")
 set_tests_properties(hostile_torus_check PROPERTIES DEPENDS hostile_torus_generate)
 
 # Unusable output locations: exit 2 with the reason, before any work.

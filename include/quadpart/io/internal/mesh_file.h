@@ -224,13 +224,13 @@ private:
 //! A declared count checked against what the rest of the file can hold, before anything is
 //! allocated for it: each item takes at least `min_bytes` bytes.
 inline void check_count_fits(const Text_cursor& c, const char* at, long long count, const char* what,
-                             std::size_t min_bytes, std::size_t available) {
+                             const char* plural, std::size_t min_bytes, std::size_t available) {
   if (count < 0) c.fail_at(at, "negative " + std::string(what) + " count " + std::to_string(count));
   if (count > static_cast<long long>(std::numeric_limits<index_t>::max()))
     c.fail_at(at, std::string(what) + " count " + std::to_string(count) + " exceeds the largest supported (" +
                       std::to_string(std::numeric_limits<index_t>::max()) + ")");
   if (static_cast<unsigned long long>(count) > available / std::max<std::size_t>(min_bytes, 1) + 1)
-    c.fail_at(at, "declares " + std::to_string(count) + " " + what + "s, but the " + std::to_string(available) +
+    c.fail_at(at, "declares " + std::to_string(count) + " " + plural + ", but the " + std::to_string(available) +
                       " bytes left in the file can hold at most " +
                       std::to_string(available / std::max<std::size_t>(min_bytes, 1) + 1));
 }
@@ -238,8 +238,8 @@ inline void check_count_fits(const Text_cursor& c, const char* at, long long cou
 //! The refusal of a face of degree != 4 when only quads are asked for.
 inline std::string non_quad_message(std::size_t face, long long degree) {
   return "face " + std::to_string(face) + " has " + std::to_string(degree) +
-         " vertices, not 4 (the input must be a pure quad mesh; `--set refine=linear` "
-         "(Read_options::allow_polygons) reads polygons and refines them into quads)";
+         " vertices, not 4 (quadpart partitions pure quad meshes; `--set refine=linear` "
+         "refines polygons into quads)";
 }
 
 } // namespace internal

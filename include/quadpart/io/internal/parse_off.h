@@ -50,15 +50,15 @@ inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogen
   const long long nv = i32("the header"), nf = i32("the header");
   (void)i32("the header");  // edge count, unused
   const std::size_t left = size - at;
-  auto fits = [&](long long n, const char* what, std::size_t bytes) {
+  auto fits = [&](long long n, const char* what, const char* plural, std::size_t bytes) {
     if (n < 0) c.fail_byte(header_at, "negative " + std::string(what) + " count " + std::to_string(n));
     if (static_cast<unsigned long long>(n) > left / bytes)
-      c.fail_byte(header_at, "declares " + std::to_string(n) + " " + what + "s, but the " + std::to_string(left) +
+      c.fail_byte(header_at, "declares " + std::to_string(n) + " " + plural + ", but the " + std::to_string(left) +
                                  " bytes left in the file can hold at most " + std::to_string(left / bytes));
   };
-  fits(nv, "vertex", homogeneous ? 16 : 12);
-  fits(nf, "face", 8);
-  fits(nv * (homogeneous ? 16 : 12) + nf * 8, "byte", 1);
+  fits(nv, "vertex", "vertices", homogeneous ? 16 : 12);
+  fits(nf, "face", "faces", 8);
+  fits(nv * (homogeneous ? 16 : 12) + nf * 8, "byte", "bytes", 1);
   soup.points.resize(static_cast<std::size_t>(nv));
   for (long long v = 0; v < nv; ++v) {
     const std::string what = "vertex " + std::to_string(v);
@@ -127,8 +127,8 @@ inline void parse_off(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
   if (!c.at_eol() && *c.pos() != '#') c.integer("the edge count");  // unused, may be absent
   c.skip_line();
   // A vertex takes at least 6 bytes ("0 0 0\n"), a face at least 2 ("0\n").
-  check_count_fits(c, counts_at, nv, "vertex", 6, c.remaining());
-  check_count_fits(c, nf_at, nf, "face", 2, c.remaining() - std::min<std::size_t>(c.remaining(), 6 * nv));
+  check_count_fits(c, counts_at, nv, "vertex", "vertices", 6, c.remaining());
+  check_count_fits(c, nf_at, nf, "face", "faces", 2, c.remaining() - std::min<std::size_t>(c.remaining(), 6 * nv));
 
   const int coords = homogeneous ? 4 : 3;
   soup.points.resize(static_cast<std::size_t>(nv));

@@ -10,6 +10,7 @@
 #include <quadpart/io/internal/mesh_file.h>
 #include <quadpart/mesh/polygon_soup.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -241,11 +242,13 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
         if (nd < 0) c.fail_at(count_at, where() + ": negative list length " + std::to_string(static_cast<long long>(nd)));
         const long long n = static_cast<long long>(nd);
         const std::size_t left = static_cast<std::size_t>(end - c.pos());
-        if (static_cast<unsigned long long>(n) > left / (binary ? ply_size(p.type) : 2) + 1) {
-          const std::string msg = where() + ": a list of " + std::to_string(n) + " values, more than the rest of the file holds";
-          if (binary) c.fail_byte(static_cast<std::size_t>(count_at - base), msg);
-          c.fail_at(count_at, msg);
-        }
+        if (binary && static_cast<unsigned long long>(n) > left / ply_size(p.type))
+          c.fail_byte(static_cast<std::size_t>(count_at - base),
+                      "the file ends inside " + where() + ": its list of " + std::to_string(n) + " values needs " +
+                          std::to_string(static_cast<unsigned long long>(n) * ply_size(p.type)) + " bytes, " +
+                          std::to_string(left) + " are left (truncated binary PLY)");
+        if (!binary && static_cast<unsigned long long>(n) > left / 2 + 1)
+          c.fail_at(count_at, where() + ": a list of " + std::to_string(n) + " values, more than the rest of the file holds");
         if (p.role == 3) {
           const std::size_t f = static_cast<std::size_t>(instance);
           if (!allow_polygons && n != 4) {
@@ -257,8 +260,10 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
             const char* idx_at = c.pos();
             const double i = value(p.type);
             if (!(i >= 0 && i < static_cast<double>(nv)) || i != static_cast<double>(static_cast<long long>(i))) {
+              const bool whole = std::abs(i) < 9e18 && i == static_cast<double>(static_cast<long long>(i));
               const std::string msg = "face " + std::to_string(f) + " refers to vertex " +
-                                      std::to_string(static_cast<long long>(i)) + ", but the file has " +
+                                      (whole ? std::to_string(static_cast<long long>(i)) : std::to_string(i)) +
+                                      ", but the file has " +
                                       std::to_string(nv) + " vertices";
               if (binary) c.fail_byte(static_cast<std::size_t>(idx_at - base), msg);
               c.fail_at(idx_at, msg);
