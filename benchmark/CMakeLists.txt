@@ -37,6 +37,10 @@ target_link_libraries(bench_bimonotone_pci PRIVATE quadpart::quadpart)
 add_executable(bench_cut_and_merge bench_cut_and_merge.cpp)
 target_link_libraries(bench_cut_and_merge PRIVATE quadpart::quadpart)
 
+# Reading OFF/OBJ/PLY (issue "Hostile input and input at scale"): MB/s against CGAL's reader.
+add_executable(bench_read bench_read.cpp)
+target_link_libraries(bench_read PRIVATE quadpart::quadpart)
+
 # The command-line tool's phases at scale (read, partition, write, peak memory) on a
 # generated 10^6-face box, with the tool's own layout.json writer.
 find_package(nlohmann_json 3 REQUIRED)
@@ -47,7 +51,7 @@ target_link_libraries(bench_outputs_at_scale PRIVATE quadpart::quadpart nlohmann
 # Every benchmark knows the data folder, so that they share one precompiled header
 # (QUADPART_FAST_BUILD; the same flags and definitions everywhere).
 set(QUADPART_BENCHMARKS bench_structure bench_fitting bench_tracing bench_enumeration bench_path_flipping
-    bench_bimonotone_features bench_bimonotone_pci bench_cut_and_merge bench_outputs_at_scale)
+    bench_bimonotone_features bench_bimonotone_pci bench_cut_and_merge bench_outputs_at_scale bench_read)
 foreach(bench IN LISTS QUADPART_BENCHMARKS)
   target_compile_definitions(${bench} PRIVATE QUADPART_DATA_DIR="${QUADPART_DATA_DIR}")
   target_link_libraries(${bench} PRIVATE Threads::Threads)

@@ -101,7 +101,10 @@ void print_report_text(const std::string& file, const Quad_mesh_report& r) {
 }
 
 int run_check(const std::string& path, bool json) {
-  Polygon_soup soup = read_polygon_soup(path);  // Invalid_input for missing/unreadable
+  // Polygons are read so that the report counts them; the check then refuses them.
+  Read_options options;
+  options.allow_polygons = true;
+  Polygon_soup soup = read_polygon_soup(path, options);  // Invalid_input for missing/unreadable/malformed
   Quad_mesh_report r = check_quad_mesh(soup);
   if (json) {
     ordered_json j;
@@ -151,6 +154,7 @@ Base_complex_summary write_base_complex(const Quad_mesh& m, const std::string& d
 }
 
 int run_base_complex(const std::string& path, const std::string& dir, bool ascii = false) {
+  cli::check_output_folder(dir);
   auto t0 = Clock::now();
   Polygon_soup soup = read_polygon_soup(path);
   double read_ms = ms_since(t0);
@@ -169,6 +173,7 @@ int run_base_complex(const std::string& path, const std::string& dir, bool ascii
 }
 
 int run_generate(const std::string& shape, const std::string& file, int k) {
+  cli::check_output_file(file);
   Polygon_soup soup = cli::generate_shape(shape, k);
   cli::write_off(file, soup);
   std::size_t non_quads = 0;
@@ -261,6 +266,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const Not_available& e) {
     std::cerr << "quadpart: " << e.what() << std::endl;
+    return 2;
+  } catch (const cli::Output_location_error& e) {
+    std::cerr << "quadpart: unusable output location: " << e.what() << std::endl;
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "quadpart: internal error: " << e.what() << std::endl;

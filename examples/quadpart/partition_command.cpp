@@ -200,6 +200,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
   const Parameter_values params = validate_partition_arguments(pipeline, sets, fit);
+  check_output_folder(dir);  // before any work: exit 2 naming the reason
   if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir, ascii);
 
   auto t0 = Clock::now();
