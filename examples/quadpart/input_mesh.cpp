@@ -25,7 +25,32 @@ Input_mesh read_input_mesh(const std::string& path, const quadpart::Parameter_va
   const std::string mode = params.get("refine", pipeline);
   in.refinement = refinement_from_string(mode);
   auto t0 = std::chrono::steady_clock::now();
-  Polygon_soup soup = read_polygon_soup(path);
+  // Without refinement the reader refuses the first non-quad face at once, naming its line
+  // and the option; only then is the file read again as polygons, to tell a triangle mesh
+  // (point to a quad remesher) from a quad-dominant one (keep the reader's message).
+  Polygon_soup soup;
+  if (in.refinement == Refinement::none) {
+    try {
+      soup = read_polygon_soup(path);
+    } catch (const Invalid_input& first) {
+      if (std::string(first.what()).find("vertices, not 4") == std::string::npos) throw;
+      Read_options polygons;
+      polygons.allow_polygons = true;
+      Polygon_soup all = read_polygon_soup(path, polygons);
+      if (count_non_quad_faces(all) > 0) {
+        try {
+          require_quad_dominant(all);
+        } catch (const Invalid_input& e) {
+          throw Invalid_input("'" + path + "': " + e.what());
+        }
+      }
+      throw;
+    }
+  } else {
+    Read_options polygons;
+    polygons.allow_polygons = true;
+    soup = read_polygon_soup(path, polygons);
+  }
   in.read_ms = ms_since(t0);
   in.file_vertices = soup.points.size();
   in.file_faces = soup.polygons.size();
