@@ -34,16 +34,18 @@ Input_mesh read_input_mesh(const std::string& path, const quadpart::Parameter_va
       soup = read_polygon_soup(path);
     } catch (const Invalid_input& first) {
       if (std::string(first.what()).find("vertices, not 4") == std::string::npos) throw;
-      Read_options polygons;
-      polygons.allow_polygons = true;
-      Polygon_soup all = read_polygon_soup(path, polygons);
-      if (count_non_quad_faces(all) > 0) {
-        try {
-          require_quad_dominant(all);
-        } catch (const Invalid_input& e) {
-          throw Invalid_input("'" + path + "': " + e.what());
-        }
+      std::string triangle_mesh;  // the refusal pointing to a quad remesher, if it is one
+      try {
+        Read_options polygons;
+        polygons.allow_polygons = true;
+        Polygon_soup all = read_polygon_soup(path, polygons);
+        if (count_non_quad_faces(all) > 0) require_quad_dominant(all);
+      } catch (const Invalid_input& e) {
+        // Either a triangle mesh, or the file fails further on (a lying face degree):
+        // then the first refusal stands.
+        if (std::string(e.what()).find("remesher") != std::string::npos) triangle_mesh = e.what();
       }
+      if (!triangle_mesh.empty()) throw Invalid_input("'" + path + "': " + triangle_mesh);
       throw;
     }
   } else {

@@ -1,5 +1,5 @@
 //! \file parameter_table.h
-//! The run-time parameter table of DESIGN.md ("Parameters"): every key, its unit,
+//! The run-time parameter table of doc/decisions.md ("Parameters"): every key, its unit,
 //! default and the pipelines that read it. The command-line tool's `--set key=value`
 //! goes through `Parameter_values::set`, which rejects unknown keys and bad values
 //! (never ignores them), and report.json records `effective()` for the pipeline.
@@ -18,7 +18,7 @@
 
 namespace quadpart {
 
-//! The pipelines of the command-line tool (DESIGN.md).
+//! The pipelines of the command-line tool (doc/decisions.md).
 inline const std::vector<std::string>& pipeline_names() {
   static const std::vector<std::string> names = {"mcg", "emg", "sc", "pf", "enum", "bimonotone"};
   return names;
@@ -39,7 +39,7 @@ struct Parameter_spec {
   std::string help;
 };
 
-//! DESIGN.md's parameter table (keys are stable; defaults may change with evidence).
+//! the parameter table (doc/manual.md) (keys are stable; defaults may change with evidence).
 //! Deviation: `alpha` and `epsilon` also apply to mcg and emg, whose report.json gives
 //! `global_cost` G_W too (the table lists them for sc, pf and enum only).
 inline const std::vector<Parameter_spec>& parameter_table() {

@@ -2,7 +2,7 @@
 //! quadpart's named function parameters.
 //!
 //! CGAL 5.5's list of parameter names is closed to outside libraries, so quadpart
-//! defines its own tags on top of `CGAL::Named_function_parameters` (STYLE.md). A
+//! defines its own tags on top of `CGAL::Named_function_parameters`. A
 //! quadpart parameter pack *is* a CGAL parameter pack: `CGAL::parameters::get_parameter`
 //! and `choose_parameter` work on it, and every quadpart function also accepts a plain
 //! CGAL pack such as `CGAL::parameters::vertex_point_map(vpm)`.
@@ -20,7 +20,7 @@
 namespace quadpart {
 
 namespace internal_np {
-// One tag per parameter name; values in degrees for angles (DESIGN.md).
+// One tag per parameter name; values in degrees for angles (doc/decisions.md).
 #define QUADPART_NAMED_PARAMETER_LIST(X)                                             \
   X(face_normal_mode_t, face_normal_mode)                                            \
   X(feature_angle_t, feature_angle)

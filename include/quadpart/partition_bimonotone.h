@@ -1,5 +1,5 @@
 //! \file partition_bimonotone.h
-//! The bi-monotone pipeline (thesis ch. 3, Fig. 3.2; DESIGN.md pipeline `bimonotone`):
+//! The bi-monotone pipeline (thesis ch. 3, Fig. 3.2; doc/decisions.md pipeline `bimonotone`):
 //! 1. `emg`: the extended motorcycle graph (3.3: constant speed, crease branching at T_ψ)
 //!    and its patch layout (annuli split into disks);
 //! 2. `feature_detection`: feature regions and feature curves inside the EMG partitions
@@ -44,7 +44,7 @@
 
 namespace quadpart {
 
-//! Parameters of the `bimonotone` pipeline: the keys and defaults of DESIGN.md's table,
+//! Parameters of the `bimonotone` pipeline: the keys and defaults of the parameter table (doc/manual.md),
 //! then the readings and stage switches of this implementation.
 struct Bimonotone_partition_options {
   double crease_angle = 40.0;          //!< T_ψ, degrees (3.3), key `crease_angle`

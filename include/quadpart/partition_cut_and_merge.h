@@ -53,7 +53,7 @@
 
 namespace quadpart {
 
-//! Parameters of `enum`, with the keys and defaults of DESIGN.md's parameter table.
+//! Parameters of `enum`, with the keys and defaults of the parameter table (doc/manual.md).
 struct Cut_and_merge_options {
   double chi = 20;                      //!< χ, bits (4.3.2)
   double feature_curve_angle = 45;      //!< ρ, degrees (4.3.3)

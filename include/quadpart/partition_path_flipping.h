@@ -1,5 +1,5 @@
 //! \file partition_path_flipping.h
-//! The path-flipping pipeline `pf` (thesis 4.2; DESIGN.md, "pf stages"):
+//! The path-flipping pipeline `pf` (thesis 4.2; doc/decisions.md, "pf stages"):
 //! 1. `tracing`: feature curves (4.2.2.3, extracted with ρ and τ, plus the user's
 //!    feature edges) as fixed paths and seeds of the speed-control tracer (SC, 4.2.2.1);
 //! 2. `path_flipping`: greedy (or seeded random) PF search (4.2.2.2);
@@ -35,7 +35,7 @@
 
 namespace quadpart {
 
-//! Parameters of `pf`, with the keys and defaults of DESIGN.md's parameter table.
+//! Parameters of `pf`, with the keys and defaults of the parameter table (doc/manual.md).
 struct Path_flipping_partition_options {
   double feature_curve_angle = 23.0;   //!< ρ, degrees (4.2.2.3)
   std::size_t min_feature_length = 8;  //!< τ, edges (4.2.2.3)
@@ -100,7 +100,7 @@ inline double feature_coverage(const Quad_topology& t, const std::vector<double>
   return total == 0 ? 1.0 : double(on) / double(total);
 }
 
-//! The stages of `pf` (thesis 4.2, DESIGN.md "pf stages"), each slot `Default` or a
+//! The stages of `pf` (thesis 4.2, doc/decisions.md "pf stages"), each slot `Default` or a
 //! replacement model of `PipelineStage`.
 template <class FeatureCurves = Default, class Tracing = Default, class Flipping = Default, class Removal = Default>
 using Path_flipping_pipeline =

@@ -23,7 +23,14 @@ foreach(pipeline mcg emg sc pf enum bimonotone)
   string(JSON valid GET "${report}" valid)
   string(JSON closed GET "${report}" completion closed)
   string(JSON added GET "${report}" completion paths_added)
-  if(NOT valid OR NOT closed EQUAL 1 OR added LESS 2)
+  # pf: the generated torus is coarse enough that its feature curves (closed loops
+  # around the tube, dihedral angles above ρ = 23°) cut it into disks before completion
+  # is needed; the layout must be valid all the same.
+  if(pipeline STREQUAL "pf")
+    if(NOT valid)
+      message(FATAL_ERROR "pf: valid ${valid}")
+    endif()
+  elseif(NOT valid OR NOT closed EQUAL 1 OR added LESS 2)
     message(FATAL_ERROR "${pipeline}: valid ${valid}, completion.closed ${closed}, paths_added ${added}")
   endif()
 endforeach()

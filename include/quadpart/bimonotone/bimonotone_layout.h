@@ -31,7 +31,7 @@ struct Bimonotone_partition {
   bool planar = false;                //!< thesis 3.6.1 (all normals within T_Γ0)
 };
 
-//! The checks of report.json for the bi-monotone pipeline (DESIGN.md `checks`).
+//! The checks of report.json for the bi-monotone pipeline (doc/decisions.md `checks`).
 struct Bimonotone_layout_checks {
   //! Every partition is an edge-connected disk whose faces develop consistently into
   //! distinct grid cells, every row and every column one segment (`checks.bimonotone`).

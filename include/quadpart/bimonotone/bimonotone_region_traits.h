@@ -1,6 +1,6 @@
 //! \file bimonotone/bimonotone_region_traits.h
 //! The measures the bi-monotone pipeline (thesis ch. 3) takes decisions on, grouped into
-//! one traits class so that a user swaps them at compile time (STYLE.md, CGAL traits):
+//! one traits class so that a user swaps them at compile time (as CGAL traits classes are):
 //! face normals and non-flatness F_i (3.4.1), the normal difference of two faces (non-flat
 //! edges 3.4.1, screening 3.6.2, planarity 3.6.1), the partition energy E = F·A/N
 //! (3.6.3), the bi-monotonic shape value ζ (3.5) and the planarity test (3.6.1).
@@ -60,7 +60,7 @@ public:
   Face_normal_mode normal_mode() const { return normal_mode_; }
   Shape_value_denominator shape_value_denominator() const { return denominator_; }
 
-  //! Unit face normals (geometry/face_normals.h; DESIGN.md: the diagonals' cross product
+  //! Unit face normals (geometry/face_normals.h; doc/decisions.md: the diagonals' cross product
   //! by default, the thesis' one-diagonal split as an option).
   std::vector<Vec3> face_normals(const Quad_mesh& m) const { return quadpart::face_normals(m, normal_mode_); }
 
@@ -74,7 +74,7 @@ public:
   double normal_difference(const Vec3& a, const Vec3& b) const { return norm(a - b); }
 
   //! `normal_difference` of the two faces of every edge; 0 on boundary edges and where a
-  //! normal is undefined (DESIGN.md: zero-area faces).
+  //! normal is undefined (doc/decisions.md: zero-area faces).
   std::vector<double> edge_normal_differences(const Quad_mesh& m, const std::vector<Vec3>& n) const {
     const Quad_topology& t = m.topology;
     std::vector<double> d(t.num_edges(), 0.0);

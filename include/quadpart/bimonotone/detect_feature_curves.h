@@ -336,7 +336,7 @@ inline Feature_detection detect_features(const Quad_mesh& m, const Patch_layout&
                                edge_normal_difference, theta_deg, o);
 }
 
-//! The same from the mesh alone: face normals (DESIGN.md, diagonals), F_i over N(q) ∩ Q
+//! The same from the mesh alone: face normals (doc/decisions.md, diagonals), F_i over N(q) ∩ Q
 //! (`face_nonflatness_in_patches`), ‖n_a − n_b‖ and θ.
 inline Feature_detection detect_features(const Quad_mesh& m, const Patch_layout& emg,
                                          const Feature_detection_options& o = {}) {

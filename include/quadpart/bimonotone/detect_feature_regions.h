@@ -63,7 +63,7 @@ enum class Curve_monotonicity {
   keep
 };
 
-//! Thresholds of the feature detection (thesis 3.4; DESIGN.md parameter table).
+//! Thresholds of the feature detection (thesis 3.4; the parameter table (doc/manual.md)).
 struct Feature_detection_options {
   double nonflatness = 0.2;            //!< T_Γ, 3.4.1 (key `nonflatness`)
   std::size_t feature_length = 6;      //!< T_φ, 3.4.1, faces (key `feature_length`)

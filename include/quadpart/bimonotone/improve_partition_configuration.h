@@ -1,6 +1,6 @@
 //! \file bimonotone/improve_partition_configuration.h
 //! The partition configuration improvement (PCI) process (thesis 3.6.1 and 3.6.3,
-//! Algorithm 2, read after its prose as ERRATA.md says): planar partitions are detected
+//! Algorithm 2, read after its prose as doc/thesis_readings.md says): planar partitions are detected
 //! and merged, then the partitions are grown, lowest energy E = F·A/N first, one
 //! poly-chord at a time in their four directions, across partition boundaries (EMG
 //! boundaries included) up to the feature curves, taking faces from their neighbours.
@@ -157,7 +157,7 @@ enum class Pci_absorption {
   whole_neighbours
 };
 
-//! Parameters of PCI (DESIGN.md keys `shape` = P_β, `planarity` = T_Γ0).
+//! Parameters of PCI (doc/decisions.md keys `shape` = P_β, `planarity` = T_Γ0).
 struct Partition_configuration_options {
   double shape = 0.2;        //!< P_β ≥ 0 (3.5, 3.6.3; ζ ≤ P_β)
   double planarity = 0.001;  //!< T_Γ0 ≥ 0 (3.6.1)

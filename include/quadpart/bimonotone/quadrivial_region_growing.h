@@ -19,8 +19,8 @@
 //! - LB/UB: the text (l. 376) widens them (LB = min(LB, c), UB = max(UB, d)); Algorithm 1
 //!   (l. 413) narrows them. Widening is the default: it always yields bi-monotone regions
 //!   (an extension then enters only rows no poly-chord of the region has entered before),
-//!   narrowing does not (test_qrg.cpp shows a counterexample); ERRATA.md, row "3.5 text".
-//! - ζ ≤ P_β (ERRATA.md, "3.5 shape control"), ζ from the traits' `shape_value`.
+//!   narrowing does not (test_qrg.cpp shows a counterexample); doc/thesis_readings.md, row "3.5 text".
+//! - ζ ≤ P_β (doc/thesis_readings.md, "3.5 shape control"), ζ from the traits' `shape_value`.
 //! - The seed face: the thesis picks it at random; the default is the smallest face id of Q
 //!   still unconquered, the seeded random choice is an option.
 //! - The column direction (the thesis discusses columns "for simplicity"): poly-chords run
@@ -70,7 +70,7 @@ enum class Qrg_chord_direction {
   along_j           //!< always along j
 };
 
-//! Parameters of QRG (DESIGN.md key `shape` = P_β).
+//! Parameters of QRG (doc/decisions.md key `shape` = P_β).
 struct Qrg_options {
   double shape = 0.2;                                          //!< P_β ≥ 0 (3.5; ζ ≤ P_β)
   Qrg_bounds bounds = Qrg_bounds::widen;                       //!< LB/UB reading

@@ -14,7 +14,7 @@
 //! dst the geodesic distance (cut/geodesic_distances.h) to the source (L_p = S) or
 //! sink (L_p = T) terminal, and (p, q) ranging over the mesh edges (the 1-ring
 //! neighbours). Extraordinary vertices of the source group get D(S, p) = 1 and keep
-//! D(T, p); those of the sink group get D(T, p) = 1 (ERRATA, 4.3.2 energy, l. 1066).
+//! D(T, p); those of the sink group get D(T, p) = 1 (doc/thesis_readings.md, 4.3.2 energy, l. 1066).
 //!
 //! Network (Boost.Graph, `boykov_kolmogorov_max_flow`): one node per mesh vertex plus
 //! two terminal nodes s*, t*. s* → p has capacity G_p(T) (cut when p ends on the sink
@@ -75,7 +75,7 @@ inline double cut_data_penalty(double D, const Mesh_cut_options& o = {}) {
   return o.w_low;
 }
 
-//! Per vertex, G_p(S) and G_p(T) (the EV update of the ERRATA applied).
+//! Per vertex, G_p(S) and G_p(T) (the EV update of the doc/thesis_readings.md applied).
 struct Cut_data_term {
   std::vector<double> source_cost;  //!< G_p(S): paid when p is labelled S
   std::vector<double> sink_cost;    //!< G_p(T): paid when p is labelled T

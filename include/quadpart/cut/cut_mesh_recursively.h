@@ -9,7 +9,7 @@
 //! (cut/cut_mesh.h) and each side, split into its connected components
 //! (cut/sub_mesh.h), is handled in turn.
 //!
-//! Candidate positions: the junctions a particle can stop at (DESIGN.md, "Separatrix
+//! Candidate positions: the junctions a particle can stop at (doc/decisions.md, "Separatrix
 //! coordinates"), computed on the sub-mesh alone (its base complex with the cut
 //! boundary: structure/base_complex.h, enumeration/separatrix_coordinates.h). By
 //! default c_i = length(S_i) in junctions, positions 1 … length(S_i): the particle's
@@ -64,7 +64,7 @@ enum class Sub_mesh_complexity : std::uint8_t { own_mesh, restricted };
 
 //! Options of `cut_mesh_recursively`.
 struct Recursive_cut_options {
-  double chi = 20;                //!< χ, bits (DESIGN.md key `chi`)
+  double chi = 20;                //!< χ, bits (doc/decisions.md key `chi`)
   bool count_start_position = false;  //!< c_i = length + 1 instead of length (see the file comment)
   Mesh_cut_options energy;        //!< W_h, W_l, m_1, m_2, λ
   Sub_mesh_complexity complexity = Sub_mesh_complexity::own_mesh;

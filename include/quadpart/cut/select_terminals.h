@@ -4,7 +4,7 @@
 //! 1. the pair p_1, p_2 of extraordinary vertices furthest apart (geodesic distance);
 //! 2. every extraordinary vertex joins the group of the nearer of p_1, p_2;
 //! 3. the centre of each group is its member minimising the sum of geodesic distances
-//!    to the other members (ERRATA, 4.3.2 terminals: "the center of the two groups");
+//!    to the other members (doc/thesis_readings.md, 4.3.2 terminals: "the center of the two groups");
 //!    the source is the centre of p_1's group, the sink that of p_2's.
 //!
 //! Ties, all deterministic: the farthest pair is the first in (i, j) order of the

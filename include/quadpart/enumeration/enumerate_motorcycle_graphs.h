@@ -22,7 +22,7 @@
 //! `bool tracks(const std::vector<index_t>& x, double global_cost)`, called once per
 //! valid coordinate vector (x indexed like the base complex's separatrices, G_W in the
 //! units of layout/path_cost.h); returning false stops the search. Visitors are taken
-//! by value and may be copied (STYLE.md, Boost.Graph): keep results behind a pointer.
+//! by value and may be copied (as Boost.Graph visitors are): keep results behind a pointer.
 //!
 //! \code
 //!   quadpart::Motorcycle_graph_enumerator e(mesh);          // base complex, θ, costs
@@ -58,7 +58,7 @@ struct Default_enumeration_visitor {
   bool tracks(const std::vector<index_t>&, double) { return true; }
 };
 
-//! Options (DESIGN.md parameter table: max_graphs, time_limit_s, threads, alpha, epsilon).
+//! Options (the parameter table (doc/manual.md): max_graphs, time_limit_s, threads, alpha, epsilon).
 struct Enumeration_options {
   Enumeration_rule rule = Enumeration_rule::b4_prime;  //!< B4′ (thesis' improved algorithm) or B4
   std::uint64_t max_graphs = 1000000000;               //!< stop after this many graphs (max_graphs)

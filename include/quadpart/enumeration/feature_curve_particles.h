@@ -32,7 +32,7 @@
 
 namespace quadpart {
 
-//! ρ, τ, ζ of thesis 4.3.3 (DESIGN.md: feature_curve_angle 45 for enum, min_feature_length 8,
+//! ρ, τ, ζ of thesis 4.3.3 (doc/decisions.md: feature_curve_angle 45 for enum, min_feature_length 8,
 //! ev_clearance 10).
 struct Feature_particle_parameters {
   double angle = 45.0;         //!< ρ, degrees

@@ -4,7 +4,7 @@
 //!
 //! Readings:
 //! - Coordinates count junctions (separatrix_coordinates.h).
-//! - A4's premise is read as 0 < x_i < length(S_i) (ERRATA 4.3.1 A4): its case (1) is
+//! - A4's premise is read as 0 < x_i < length(S_i) (doc/thesis_readings.md 4.3.1 A4): its case (1) is
 //!   the crack, both particles stopping at one vertex. The thesis' x_opp < length − x_i
 //!   in cases (2)–(4) is kept: they are the non-crack cases.
 //! - x_i = length(S_i) is always allowed by A4: the end is an extraordinary vertex or

@@ -1,7 +1,7 @@
 //! \file enumeration/separatrix_coordinates.h
 //! The local coordinate systems of the separatrices (thesis 4.3.1, "Notations and
-//! Definitions", Fig. 4.18), indexed by *junctions* (DESIGN.md, "Separatrix
-//! coordinates"; ERRATA 4.3.1 l. 886): coordinate 0 is the start of S_i, coordinates
+//! Definitions", Fig. 4.18), indexed by *junctions* (doc/decisions.md, "Separatrix
+//! coordinates"; doc/thesis_readings.md 4.3.1 l. 886): coordinate 0 is the start of S_i, coordinates
 //! 1 … length(S_i) − 1 are the internal vertices of S_i where another separatrix
 //! crosses it, and length(S_i) is its end. A track T_i is then given by one integer
 //! x_i ∈ [0, length(S_i)], the coordinate of its crashing point κ_i.

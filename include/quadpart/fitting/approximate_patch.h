@@ -1,6 +1,6 @@
 //! \file fitting/approximate_patch.h
 //! `approximate_patch`: least-squares bicubic B-spline with fewer control points than
-//! data points (data reduction; `control_ratio` of DESIGN.md), an optional smoothing
+//! data points (data reduction; `control_ratio` of doc/decisions.md), an optional smoothing
 //! term, and optional fixed boundary curves so that patches sharing a whole side can
 //! share its control points (G0). Complements the interpolation of thesis 4.2.3; the
 //! least-squares step of 3.7 ("Fitting of B-splines") works the same way.
@@ -33,7 +33,7 @@
 namespace quadpart {
 
 struct Approximation_options {
-  //! Control points per data point along each side (DESIGN.md `control_ratio`).
+  //! Control points per data point along each side (doc/decisions.md `control_ratio`).
   double control_ratio = 0.25;
   //! Never fewer control points per side than this (a cubic needs 4).
   int min_control_points = 4;

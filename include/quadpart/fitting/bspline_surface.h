@@ -7,7 +7,7 @@
 //! has nu + 4 entries,
 //! - `Knot_form::uniform` (the thesis' form): t_k = k − 3, k = 0 … nu + 3, so
 //!   (−3, −2, −1, 0, 1, …, nu − 3, …, nu). Interpolating m + 1 data points gives
-//!   nu = m + 3 control points and data point P_i at u = i (ERRATA, 4.2.3 l. 824).
+//!   nu = m + 3 control points and data point P_i at u = i (doc/thesis_readings.md, 4.2.3 l. 824).
 //! - `Knot_form::clamped`: (0, 0, 0, 0, 1, 2, …, nu − 4, nu − 3, nu − 3, nu − 3, nu − 3).
 //! v likewise. Both forms span the same spline space on the domain; `to_clamped()`
 //! converts exactly (knot insertion). Outside the domain, evaluation continues the

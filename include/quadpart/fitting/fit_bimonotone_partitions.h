@@ -9,7 +9,7 @@
 //! - The four-sided surface: a uniform bicubic B-spline over the partition's bounding
 //!   grid rectangle [0, width] × [0, height] (`Bimonotone_partition`), mapped to the
 //!   surface domain [0, nu − 3] × [0, nv − 3]; the control grid follows `control_ratio`
-//!   (DESIGN.md) like `approximate_patch`. Vertex v at grid point (i, j) (the face frame
+//!   (doc/decisions.md) like `approximate_patch`. Vertex v at grid point (i, j) (the face frame
 //!   convention of bimonotone/bimonotone_layout.h) starts at (u, v) = (i (nu − 3) /
 //!   width, j (nv − 3) / height).
 //! - Least squares with a smoothing term: the control grid D minimises
@@ -65,7 +65,7 @@ enum class Trim_construction {
 };
 
 struct Bimonotone_fit_options {
-  //! Control points per grid point along each side of the bounding rectangle (DESIGN.md
+  //! Control points per grid point along each side of the bounding rectangle (doc/decisions.md
   //! `control_ratio`), at least `min_control_points`; explicit counts override it.
   double control_ratio = 0.25;
   int min_control_points = 4;

@@ -11,7 +11,7 @@
 //!   [       1  4  1 ]   [ C_{m+1} ]   [ 6 P_m  ]
 //!   [         -1  1 ]   [ C_{m+2} ]   [ 0      ]
 //! \endcode
-//! (ERRATA: the right-hand side ends with 6 P_m; the end rows say C_0 = C_1 and
+//! (doc/thesis_readings.md: the right-hand side ends with 6 P_m; the end rows say C_0 = C_1 and
 //! C_{m+2} = C_{m+1}, the thesis' "free end"). Then every column i of the C_{i,j} is
 //! blended the same way in j, giving V_{i,0} … V_{i,n+2}. The natural end condition
 //! (second derivative 0 at the ends: C_0 − 2 C_1 + C_2 = 0) is an option.

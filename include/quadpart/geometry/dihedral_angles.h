@@ -1,7 +1,7 @@
 //! \file geometry/dihedral_angles.h
 //! Unsigned dihedral angle θ(e) of every edge, in degrees (thesis 4.1): the angle
 //! between the normals of the two faces at e, 0 for a flat edge, up to 180.
-//! Boundary edges and edges at a face with undefined normal get θ = 0 (DESIGN.md).
+//! Boundary edges and edges at a face with undefined normal get θ = 0 (doc/decisions.md).
 #ifndef QUADPART_GEOMETRY_DIHEDRAL_ANGLES_H
 #define QUADPART_GEOMETRY_DIHEDRAL_ANGLES_H
 

@@ -1,5 +1,5 @@
 //! \file geometry/face_normals.h
-//! Unit face normals of a quad mesh (thesis 3.4.1, 4.1; DESIGN.md "Face normal").
+//! Unit face normals of a quad mesh (thesis 3.4.1, 4.1; doc/decisions.md "Face normal").
 #ifndef QUADPART_GEOMETRY_FACE_NORMALS_H
 #define QUADPART_GEOMETRY_FACE_NORMALS_H
 
@@ -15,7 +15,7 @@ namespace quadpart {
 //! How a quad's normal is computed.
 enum class Face_normal_mode {
   //! Normalised cross product of the two diagonals (the vector area; the same for
-  //! both ways of splitting the quad). The default (DESIGN.md).
+  //! both ways of splitting the quad). The default (doc/decisions.md).
   diagonals,
   //! The thesis' reading (3.4.1): split along the diagonal corner 0 - corner 2 (corner 0
   //! being the face's smallest vertex index) and average the two triangle normals.
@@ -23,7 +23,7 @@ enum class Face_normal_mode {
 };
 
 //! Unit normal of each face, indexed by face; the zero vector where the normal is
-//! undefined (a zero-area face: DESIGN.md).
+//! undefined (a zero-area face: doc/decisions.md).
 inline std::vector<Vec3> face_normals(const Quad_mesh& m, Face_normal_mode mode = Face_normal_mode::diagonals) {
   const Quad_topology& t = m.topology;
   std::vector<Vec3> n(t.num_faces());

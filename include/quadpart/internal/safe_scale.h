@@ -1,6 +1,6 @@
 //! \file internal/safe_scale.h
 //! Coordinates whose squares overflow (beyond about 1e154) or underflow (below about
-//! 1e-154) are valid input (DESIGN.md: only NaN and infinity are refused). The geometry
+//! 1e-154) are valid input (doc/decisions.md: only NaN and infinity are refused). The geometry
 //! that multiplies coordinates (normals, angles, lengths, fitting, distances) is computed
 //! on points scaled by a power of two, which is exact, and results with a unit are scaled
 //! back. Inside [2^-256, 2^256] nothing is scaled, so ordinary meshes give bit-identical

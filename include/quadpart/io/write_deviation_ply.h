@@ -1,7 +1,7 @@
 //! \file io/write_deviation_ply.h
 //! `write_deviation_ply`: the input mesh with its vertices coloured by the fitting
 //! deviation of `compute_deviation` (fitting/deviation.h), as `deviation.ply` of
-//! `partition --fit` (DESIGN.md). ASCII PLY, written atomically.
+//! `partition --fit` (doc/decisions.md). ASCII PLY, written atomically.
 #ifndef QUADPART_IO_WRITE_DEVIATION_PLY_H
 #define QUADPART_IO_WRITE_DEVIATION_PLY_H
 

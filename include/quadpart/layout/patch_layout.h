@@ -86,10 +86,10 @@ struct Patch_layout {
   std::vector<std::uint8_t> edge_is_patch_boundary;
   std::vector<Patch> patches;
   //! Interior regular vertices with three patch-boundary edges: a track ending on the
-  //! inside of another (DESIGN.md, `t_junctions`).
+  //! inside of another (doc/decisions.md, `t_junctions`).
   std::size_t t_junctions = 0;
   //! Regular boundary vertices (valence 3) whose interior edge is a patch boundary: a
-  //! track ending on the mesh boundary. Not T-junctions in DESIGN.md's sense (the mesh
+  //! track ending on the mesh boundary. Not T-junctions in the sense of doc/decisions.md (the mesh
   //! boundary is not a track); counted apart.
   std::size_t boundary_t_junctions = 0;
   //! Patches that were annuli before splitting (the flood fill gives

@@ -2,7 +2,7 @@
 //! The path cost of thesis 4.1: F(W) = -C(W) + α D(W), with C(W) = Σ θ(e) in radians
 //! over the edges of W and D(W) the number of its edges with θ(e) ≤ ε; the global cost
 //! G_W = Σ_k F(W_k). An edge where two particles met head-on counts half in each of
-//! the two paths (DESIGN.md, "Motorcycle rules"). Fixed paths count like the others.
+//! the two paths (doc/decisions.md, "Motorcycle rules"). Fixed paths count like the others.
 #ifndef QUADPART_LAYOUT_PATH_COST_H
 #define QUADPART_LAYOUT_PATH_COST_H
 
@@ -15,7 +15,7 @@
 
 namespace quadpart {
 
-//! Parameters of F(W) (DESIGN.md parameter table; angles in degrees).
+//! Parameters of F(W) (the parameter table (doc/manual.md); angles in degrees).
 struct Path_cost_parameters {
   double alpha = 0.4;    //!< α, weight of the flat-edge count D(W)
   double epsilon = 57.3; //!< ε in degrees: edges with θ(e) ≤ ε are flat (d(e) = 1)

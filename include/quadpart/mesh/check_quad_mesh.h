@@ -1,5 +1,5 @@
 //! \file mesh/check_quad_mesh.h
-//! Validation of the input (thesis 1.1.3; DESIGN.md "Exit 2 / Invalid_input").
+//! Validation of the input (thesis 1.1.3; doc/decisions.md "Exit 2 / Invalid_input").
 //!
 //! \code
 //!   auto report = quadpart::check_quad_mesh(mesh);          // never throws on bad input

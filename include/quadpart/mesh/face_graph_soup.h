@@ -6,7 +6,7 @@
 //!   order of `vertices(g)` and `faces(g)`, and keeps those descriptors, so that
 //!   results computed on indices go back through the caller's property maps.
 //! - `soup_to_face_graph` builds a FaceGraph from a soup, keeping the soup's vertex
-//!   and face order and orientation (DESIGN.md, "Reading"); for OpenMesh the points
+//!   and face order and orientation (doc/decisions.md, "Reading"); for OpenMesh the points
 //!   are written in double precision (CGAL's OpenMesh point map rounds to float).
 #ifndef QUADPART_MESH_FACE_GRAPH_SOUP_H
 #define QUADPART_MESH_FACE_GRAPH_SOUP_H

@@ -1,6 +1,6 @@
 //! \file mesh/make_quad_meshes.h
 //! Procedural quad meshes: the project's own small generated test data, for the unit
-//! tests and the demo (DESIGN.md, "Test data"). Every generator is deterministic and
+//! tests and the demo (the tests' data folder, QUADPART_DATA_DIR). Every generator is deterministic and
 //! returns a `Polygon_soup` of quads, consistently oriented with outward normals
 //! (counter-clockwise seen from outside), shared vertices merged.
 //!

@@ -1,5 +1,5 @@
 //! \file mesh/quad_mesh_report.h
-//! What `check_quad_mesh` finds out about an input (thesis 1.1.3; DESIGN.md).
+//! What `check_quad_mesh` finds out about an input (thesis 1.1.3; doc/decisions.md).
 #ifndef QUADPART_MESH_QUAD_MESH_REPORT_H
 #define QUADPART_MESH_QUAD_MESH_REPORT_H
 
@@ -45,7 +45,7 @@ struct Quad_mesh_report {
   std::size_t components = 0;
   long euler_characteristic = 0;      //!< V - E + F over the vertices in use
   long genus = 0;                     //!< sum over components of (2 - chi_i - b_i) / 2
-  //! Interior valence != 4 plus boundary valence not in {2, 3} (DESIGN.md).
+  //! Interior valence != 4 plus boundary valence not in {2, 3} (doc/decisions.md).
   std::size_t extraordinary_vertices = 0;
   std::size_t boundary_extraordinary_vertices = 0;
   std::map<int, std::size_t> interior_valence_histogram;  //!< every interior vertex
@@ -58,7 +58,7 @@ struct Quad_mesh_report {
   //! cannot cut them into disks (thesis 3.3, theorem), so `partition` refuses them.
   std::size_t structured_tori = 0;
 
-  //! True when the input is admissible for quadpart (DESIGN.md "Exit 2").
+  //! True when the input is admissible for quadpart (doc/decisions.md "Exit 2").
   bool valid = false;
   Input_problem problem = Input_problem::none;
   //! One line naming the first offending element; empty when valid.

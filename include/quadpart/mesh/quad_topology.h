@@ -1,6 +1,6 @@
 //! \file mesh/quad_topology.h
 //! The compact, index-based quad topology that every quadpart algorithm runs on
-//! (STYLE.md: "generic at the edges, flat in the core").
+//! ("generic at the edges, flat in the core").
 //!
 //! Numbering (all 0-based, all deterministic from the input's face order):
 //! - vertex v and face f are the input's vertex and face indices;
@@ -79,7 +79,7 @@ public:
   }
   //! Number of incident edges.
   int valence(index_t v) const { return valence_[v]; }
-  //! Interior valence != 4, boundary valence not 2 or 3 (DESIGN.md); isolated: false.
+  //! Interior valence != 4, boundary valence not 2 or 3 (doc/decisions.md); isolated: false.
   bool is_extraordinary(index_t v) const {
     if (is_isolated(v)) return false;
     int d = valence_[v];

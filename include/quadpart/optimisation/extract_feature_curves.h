@@ -10,7 +10,7 @@
 //! thesis' "edges sharing a quad" we tag the opposite ones only, so that crossing curves
 //! stay whole), leave H; repeat until H is empty. A walk that comes back to its start closes the curve.
 //!
-//! Integration (thesis 4.2.2.3, types 1–3; reference/ERRATA.md, type 3): every curve
+//! Integration (thesis 4.2.2.3, types 1–3; reference/doc/thesis_readings.md, type 3): every curve
 //! becomes a fixed path of the tracer, on the graph from the start. At each regular end
 //! a seed continues straight on, outward, away from the curve (type 2: one seed, type 3:
 //! two, type 1 and closed curves: none); where the outward edge does not exist (mesh
@@ -52,7 +52,7 @@ struct Feature_curve {
   std::size_t length() const { return halfedges.size(); }
 };
 
-//! Parameters of the extraction (DESIGN.md: feature_curve_angle, min_feature_length).
+//! Parameters of the extraction (doc/decisions.md: feature_curve_angle, min_feature_length).
 struct Feature_curve_parameters {
   double angle = 23.0;          //!< ρ in degrees: edges with θ > ρ are feature edges
   std::size_t min_length = 8;   //!< τ in edges: shorter curves are discarded

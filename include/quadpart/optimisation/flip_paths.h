@@ -3,7 +3,7 @@
 //! searches that apply PF operations while they lower the global path cost G_W (4.1).
 //!
 //! The PF operation on Ŵ = ⟨v̂_0 … v̂_m⟩ at v̂_k (1 ≤ k ≤ m) cuts Ŵ to ⟨v̂_0 … v̂_k⟩
-//! (reference/ERRATA.md, 4.2.2.2: v̂_0 is kept) and re-traces by MCG rules, all starting
+//! (reference/doc/thesis_readings.md, 4.2.2.2: v̂_0 is kept) and re-traces by MCG rules, all starting
 //! together, every path whose end vertex lay on {v̂_k … v̂_m}; all other paths stay.
 //! Intermediate vertices give the T- and +-junction cases (Fig. 4.5), k = m the
 //! coincident junctions, where Ŵ is "infinitesimally truncated": it keeps its edges but
@@ -58,7 +58,7 @@ enum class Pf_search {
   random  //!< try operations in a seeded random order, apply the first that lowers G_W, repeat
 };
 
-//! Options of `flip_paths` (DESIGN.md parameter table: alpha, epsilon, search, seed).
+//! Options of `flip_paths` (the parameter table (doc/manual.md): alpha, epsilon, search, seed).
 struct Path_flipping_options {
   Path_cost_parameters cost;              //!< α, ε of F(W)
   Pf_search search = Pf_search::greedy;   //!< `search`

@@ -6,7 +6,7 @@
 //! whose end vertex was on the removed path) are extended by MCG tracing, as in a PF
 //! operation (optimisation/internal/path_set_editor.h); a removal that raises G_W, or
 //! that leaves an invalid layout, is undone and the next path is tried
-//! (reference/ERRATA.md, 4.2.3/4.3.4: η is in the units of F(W) and may be negative).
+//! (reference/doc/thesis_readings.md, 4.2.3/4.3.4: η is in the units of F(W) and may be negative).
 //! Fixed paths (feature curves) are never removed.
 #ifndef QUADPART_OPTIMISATION_REMOVE_FLAT_PATHS_H
 #define QUADPART_OPTIMISATION_REMOVE_FLAT_PATHS_H
@@ -24,7 +24,7 @@
 
 namespace quadpart {
 
-//! Options of `remove_flat_paths` (DESIGN.md: eta, alpha, epsilon).
+//! Options of `remove_flat_paths` (doc/decisions.md: eta, alpha, epsilon).
 struct Flat_path_removal_options {
   Path_cost_parameters cost;
   double eta = 0.1;           //!< η: paths with F(W) > η are candidates

@@ -24,7 +24,7 @@ namespace quadpart {
 //! deviation, continuity); listed as "fitting" (patches = surfaces).
 struct Patch_fitting_stage {
   static constexpr const char* name = "fitting";
-  Fit_options options;  //!< interpolation by default (DESIGN.md key `fit`)
+  Fit_options options;  //!< interpolation by default (doc/decisions.md key `fit`)
   static std::vector<std::string> keys() { return {"fit", "control_ratio"}; }
   void set(const std::string& key, const Parameter_values& v) {
     if (key == "fit") options.method = v.get(key, "") == "approximate" ? Fit_method::approximate : Fit_method::interpolate;

@@ -11,7 +11,7 @@
 //!   quadpart::Pipeline_state s = p.run(mesh);
 //! \endcode
 //!
-//! Parameters: the keys of DESIGN.md's table (parameter_table.h), validated there, go to
+//! Parameters: the keys of the parameter table (doc/manual.md) (parameter_table.h), validated there, go to
 //! every stage that lists the key in `keys()`; `alpha` and `epsilon` (F(W), 4.1) belong
 //! to the pipeline itself, since every stage that measures G_W uses them. A key no stage
 //! of this pipeline owns is an `Invalid_parameter` naming the key and the stages, never
@@ -117,7 +117,7 @@ public:
   //! α and ε of F(W) for every stage (4.1).
   Path_cost_parameters cost;
 
-  //! Sets a key of DESIGN.md's parameter table for the stages that own it.
+  //! Sets a key of the parameter table (doc/manual.md) for the stages that own it.
   //! \throws Invalid_parameter for an unknown key, a bad value, or a key no stage uses
   void set(const std::string& key, const std::string& value) {
     Parameter_values v;

@@ -25,10 +25,10 @@ struct No_crease_branching {
 //! Extended motorcycle graph (EMG, thesis 3.3): a particle stops where the turning
 //! angle between two consecutive edges of its path exceeds T_ψ, and branches into the
 //! left and right paths. The turning angle is 0° for a straight continuation
-//! (reference/ERRATA.md, "3.3 EMG"); a zero-length edge never branches.
+//! (reference/doc/thesis_readings.md, "3.3 EMG"); a zero-length edge never branches.
 class Crease_branching {
 public:
-  //! \param crease_angle T_ψ in degrees, in [0, 180); default 40 (DESIGN.md parameters)
+  //! \param crease_angle T_ψ in degrees, in [0, 180); default 40 (the parameter table (doc/manual.md))
   explicit Crease_branching(double crease_angle = 40.0) : angle_deg_(crease_angle) {
     if (!(crease_angle >= 0.0 && crease_angle < 180.0))
       throw Invalid_parameter("crease_angle must lie in [0, 180) degrees, got " + std::to_string(crease_angle));

@@ -19,7 +19,7 @@ enum class Seed_kind : std::uint8_t {
   fixed                 //!< a caller-given fixed path, on the graph from the start
 };
 
-//! Why a path stopped (DESIGN.md, "Motorcycle rules").
+//! Why a path stopped (doc/decisions.md, "Motorcycle rules").
 enum class Path_end : std::uint8_t {
   traced_vertex,        //!< reached a vertex traced before (own track or another's)
   extraordinary_vertex, //!< reached an extraordinary vertex (or a seed vertex) traced from the start
@@ -49,7 +49,7 @@ struct Motorcycle_path {
   index_t blocking_path = null_index;
   //! Head-on meetings on an edge (`head_on_mid_edge`): the halfedge this particle was
   //! travelling along when it stopped, from `vertices.back()`. The edge is on the graph
-  //! and counts half in this path's cost (DESIGN.md). null_index otherwise.
+  //! and counts half in this path's cost (doc/decisions.md). null_index otherwise.
   index_t mid_edge_halfedge = null_index;
   //! Time at which the path stopped, in the speed policy's integer time unit (for a
   //! meeting on an edge, the meeting time rounded down).
@@ -60,7 +60,7 @@ struct Motorcycle_path {
 struct Motorcycle_graph {
   std::vector<Motorcycle_path> paths;
   //! Per edge: 1 when the edge is a partition boundary, i.e. traced by a path or on the
-  //! mesh boundary (boundary edges count as graph edges, DESIGN.md).
+  //! mesh boundary (boundary edges count as graph edges, doc/decisions.md).
   std::vector<std::uint8_t> edge_on_graph;
   //! Per edge: the path that traced it first (the smaller id of two particles meeting
   //! head-on in its middle; null_index for untraced and mesh-boundary edges).

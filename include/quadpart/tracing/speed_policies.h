@@ -42,7 +42,7 @@ public:
   static constexpr std::int64_t unit = std::int64_t(1) << 20;
 
   //! \param theta_deg θ(e) in degrees per edge (geometry/dihedral_angles.h)
-  //! \param gamma γ of thesis 4.2.2.1, in (0, 1]; default 0.01 (DESIGN.md parameters)
+  //! \param gamma γ of thesis 4.2.2.1, in (0, 1]; default 0.01 (the parameter table (doc/manual.md))
   explicit Speed_control(const std::vector<double>& theta_deg, double gamma = 0.01) : gamma_(gamma) {
     if (!(gamma > 0.0 && gamma <= 1.0) || gamma < 1.0 / double(unit))
       throw Invalid_parameter("gamma must lie in [2^-20, 1], got " + std::to_string(gamma));

@@ -1,6 +1,6 @@
 //! \file tracing/trace_motorcycle_graph.h
 //! Motorcycle graph tracing (thesis 2.2.1; EMG 3.3; SC 4.2.2.1) under exactly the
-//! rules of DESIGN.md ("Motorcycle rules").
+//! rules of doc/decisions.md ("Motorcycle rules").
 //!
 //! Particles start at every extraordinary vertex, one per incident interior edge, and
 //! at the caller's extra seeds; they move along edges, straight on at regular vertices.
@@ -59,7 +59,7 @@ Motorcycle_graph trace_motorcycle_graph(const Quad_mesh& m, const Tracing_option
 //! Which tracer the FaceGraph overload runs.
 enum class Tracing_speed { constant, speed_control };
 
-//! Options of the FaceGraph overload (angles in degrees, DESIGN.md parameter table).
+//! Options of the FaceGraph overload (angles in degrees, the parameter table (doc/manual.md)).
 template <typename FaceGraph>
 struct Motorcycle_tracing_options {
   using halfedge_descriptor = typename boost::graph_traits<FaceGraph>::halfedge_descriptor;

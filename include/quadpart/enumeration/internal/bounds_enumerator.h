@@ -160,7 +160,7 @@ private:
   //! separatrices).
   bool common(index_t i, index_t j) {
     const index_t o = c_.opp(i), len = c_.length(i);
-    if (o != null_index && !lower_ub(o, len - j)) return false;  // B1 (ERRATA: upper bound)
+    if (o != null_index && !lower_ub(o, len - j)) return false;  // B1 (doc/thesis_readings.md: upper bound)
     const index_t base = c_.first[i];
     for (index_t k = 1; k < j && k < len; ++k) {  // B2
       const Junction_crossing& l = c_.junction_left[base + k];
@@ -187,7 +187,7 @@ private:
     const Junction_crossing& l = c_.junction_left[c_.first[i] + j];
     const Junction_crossing& r = c_.junction_right[c_.first[i] + j];
     const bool hl = l.separatrix != null_index, hr = r.separatrix != null_index;
-    if (rule_ == Enumeration_rule::b4_prime) {  // B4′ (ERRATA: k is j)
+    if (rule_ == Enumeration_rule::b4_prime) {  // B4′ (doc/thesis_readings.md: k is j)
       if (b == 1) return hl && raise_lb(l.separatrix, l.phi + 1);
       if (b == 2) return hr && raise_lb(r.separatrix, r.phi + 1);
       return crack_needed(i) && raise_lb(o, len - j) && lower_ub(o, len - j);  // B4-1, see crack_needed

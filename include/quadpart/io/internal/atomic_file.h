@@ -1,6 +1,6 @@
 //! \file io/internal/atomic_file.h
 //! Output files are written to a temporary name in the same folder and renamed
-//! once complete, so an interrupted run leaves no half-written file (DESIGN.md).
+//! once complete, so an interrupted run leaves no half-written file (doc/decisions.md).
 #ifndef QUADPART_IO_INTERNAL_ATOMIC_FILE_H
 #define QUADPART_IO_INTERNAL_ATOMIC_FILE_H
 

@@ -24,7 +24,7 @@ inline std::string edge_name(index_t u, index_t v) {
 }
 
 //! Vector area test: the normal of a face whose diagonals' cross product vanishes
-//! (relative to the diagonals' lengths) is undefined (DESIGN.md: zero-area faces).
+//! (relative to the diagonals' lengths) is undefined (doc/decisions.md: zero-area faces).
 //! Scale-invariant: huge or tiny quads are tested on points scaled by a power of two.
 inline bool is_degenerate_quad(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
   const double s = safe_scale({p0, p1, p2, p3});
@@ -349,7 +349,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
     if (!comp_has_ev[c] && !comp_has_boundary[c]) ++r.structured_tori;
   }
 
-  // Degenerate (zero vector area) faces: reported, not an error (DESIGN.md).
+  // Degenerate (zero vector area) faces: reported, not an error (doc/decisions.md).
   if (r.pure_quad && r.non_finite_vertices == 0)
     for (index_t f = 0; f < nf; ++f) {
       const auto& p = soup.polygons[f];

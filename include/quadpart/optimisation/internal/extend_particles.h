@@ -7,7 +7,7 @@
 //! every released particle an extra seed, `extraordinary_seeds = false`): frozen
 //! vertices and extraordinary vertices are traced at time 0, released particles leave
 //! at time 0, and arrivals of one time are decided vertex by vertex by the same rules
-//! (DESIGN.md, "Motorcycle rules"). test/optimisation checks the equivalence on real
+//! (doc/decisions.md, "Motorcycle rules"). test/optimisation checks the equivalence on real
 //! meshes. The work is proportional to the length of the extensions, not to the mesh,
 //! which is what makes the greedy search fast (issue 4: "evaluate the cost change of a
 //! PF operation incrementally").

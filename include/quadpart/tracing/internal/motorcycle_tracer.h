@@ -1,6 +1,6 @@
 //! \file tracing/internal/motorcycle_tracer.h
 //! The event-driven engine behind `trace_motorcycle_graph` (thesis 2.2.1; 4.2.2.1,
-//! "Implementation of MCG tracing"; DESIGN.md, "Motorcycle rules").
+//! "Implementation of MCG tracing"; doc/decisions.md, "Motorcycle rules").
 //!
 //! Each moving particle has exactly one pending event, its arrival at the far end of
 //! the edge it is on, kept in a binary heap keyed by (integer time, particle id). All
@@ -31,7 +31,7 @@ namespace quadpart {
 
 //! The two readings of the right-hand rule at a perpendicular meeting.
 enum class Right_hand_rule : std::uint8_t {
-  //! DESIGN.md: the particle coming from the right of the other (right with respect to
+  //! doc/decisions.md: the particle coming from the right of the other (right with respect to
   //! the faces' orientation, looking along the other's direction of travel) continues.
   from_right_continues,
   //! The other reading: the particle coming from the left continues.
