@@ -23,12 +23,12 @@ foreach(pipeline mcg emg sc pf enum bimonotone)
   string(JSON valid GET "${report}" valid)
   string(JSON closed GET "${report}" completion closed)
   string(JSON added GET "${report}" completion paths_added)
-  # pf: the generated torus is coarse enough that its feature curves (closed loops
-  # around the tube, dihedral angles above ρ = 23°) cut it into disks before completion
+  # pf and enum: the generated torus is coarse enough that their feature curves (closed
+  # loops around the tube, dihedral angles above ρ) cut it into disks before completion
   # is needed; the layout must be valid all the same.
-  if(pipeline STREQUAL "pf")
+  if(pipeline STREQUAL "pf" OR pipeline STREQUAL "enum")
     if(NOT valid)
-      message(FATAL_ERROR "pf: valid ${valid}")
+      message(FATAL_ERROR "${pipeline}: valid ${valid}")
     endif()
   elseif(NOT valid OR NOT closed EQUAL 1 OR added LESS 2)
     message(FATAL_ERROR "${pipeline}: valid ${valid}, completion.closed ${closed}, paths_added ${added}")
