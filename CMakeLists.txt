@@ -8,7 +8,9 @@ endif()
 
 option(QUADPART_BUILD_EXAMPLES   "Build the command-line tool and examples" ON)
 option(QUADPART_BUILD_TESTS      "Build the Boost.Test suites" ON)
-option(QUADPART_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The benchmarks (README "Benchmarks") are measurements, not tests: off by default, so that
+# the README's test command (and CI) does not spend minutes compiling them.
+option(QUADPART_BUILD_BENCHMARKS "Build the benchmarks" OFF)
 # Build time: the suites are compiled as a few large translation units (unity build)
 # over one precompiled header of the CGAL, Boost, Eigen and OpenMesh headers they share;
 # every CGAL translation unit otherwise spends 15-25 s parsing the same headers.
@@ -64,14 +66,40 @@ if(QUADPART_SANITIZE)
   add_link_options(-fsanitize=${QUADPART_SANITIZE_LIST})
 endif()
 
-if(QUADPART_BUILD_TESTS OR QUADPART_FUZZ)
+# The tests need Boost.Test and OpenMesh (`bash .ci/setup --tests`); without them the tool
+# and its demo still build (the README's first command) and the tests are left out, saying
+# so. Configuring again once they are installed brings the tests in.
+set(QUADPART_TESTS_READY OFF)
+if(QUADPART_BUILD_TESTS)
+  find_package(boost_unit_test_framework 1.74 QUIET CONFIG)
+  find_package(OpenMesh QUIET CONFIG)  # not CGAL's FindOpenMesh module
+  if(boost_unit_test_framework_FOUND AND OpenMesh_FOUND)
+    set(QUADPART_TESTS_READY ON)
+  else()
+    message(STATUS "quadpart: tests left out: Boost.Test or OpenMesh is missing "
+                   "(`bash .ci/setup --tests` installs them; then configure again)")
+  endif()
+endif()
+# Optimisation of the test and example programs (not of the command-line tool, which CTest
+# runs as built for users): their run time is small and their compile time is what the
+# README's test command waits for; -O1 halves the code generation of these CGAL
+# translation units. Empty: the build type's flags.
+set(QUADPART_TEST_OPTIMISATION "-O1" CACHE STRING
+    "Optimisation flag of the test and example programs (empty: the build type's)")
+if(QUADPART_TESTS_READY OR QUADPART_FUZZ)
   enable_testing()  # before examples/, whose programs CTest runs too
 endif()
 if(QUADPART_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
-if(QUADPART_BUILD_TESTS)
+if(QUADPART_TESTS_READY)
   add_subdirectory(test)
+endif()
+# The command-line tool checked from outside (exit codes, messages, outputs): with the
+# tests, and in the fuzz build, where the tool is built with the sanitizers (.ci/fuzz).
+if(QUADPART_BUILD_EXAMPLES AND (QUADPART_TESTS_READY OR QUADPART_FUZZ))
+  add_subdirectory(test/cli)
+  add_subdirectory(test/hostile)
 endif()
 if(QUADPART_FUZZ)
   add_subdirectory(test/fuzz)

@@ -20,14 +20,25 @@ target_link_libraries(example_base_complex PRIVATE quadpart::quadpart)
 # Library examples (doc/manual.md, "Examples"), each built and run by CTest on a
 # generated mesh: the three thesis pipelines on each mesh type, a custom pipeline,
 # fitting and CAD export, and an enumeration visitor with progress and early stop.
-find_package(OpenMesh REQUIRED CONFIG)
-set(QUADPART_EXAMPLES example_surface_mesh example_polyhedron example_openmesh example_custom_pipeline
+find_package(OpenMesh QUIET CONFIG)  # the OpenMesh example only where OpenMesh is installed
+set(QUADPART_EXAMPLES example_surface_mesh example_polyhedron example_custom_pipeline
     example_fit_export example_enumeration_visitor)
+if(OpenMesh_FOUND)
+  list(APPEND QUADPART_EXAMPLES example_openmesh)
+endif()
 foreach(example IN LISTS QUADPART_EXAMPLES)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE quadpart::quadpart)
 endforeach()
-target_link_libraries(example_openmesh PRIVATE OpenMeshCore)
+if(OpenMesh_FOUND)
+  target_link_libraries(example_openmesh PRIVATE OpenMeshCore)
+endif()
+# Examples are tests too: the same optimisation as the test programs (QUADPART_TEST_OPTIMISATION).
+if(QUADPART_TEST_OPTIMISATION)
+  foreach(example IN LISTS QUADPART_EXAMPLES example_base_complex)
+    target_compile_options(${example} PRIVATE ${QUADPART_TEST_OPTIMISATION})
+  endforeach()
+endif()
 # One precompiled header for all example programs (QUADPART_FAST_BUILD; same flags).
 if(QUADPART_FAST_BUILD)
   target_precompile_headers(example_base_complex PRIVATE ${PROJECT_SOURCE_DIR}/cmake/precompiled.h)
@@ -35,7 +46,7 @@ if(QUADPART_FAST_BUILD)
     target_precompile_headers(${example} REUSE_FROM example_base_complex)
   endforeach()
 endif()
-if(QUADPART_BUILD_TESTS)
+if(QUADPART_TESTS_READY)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_output)
   foreach(example IN LISTS QUADPART_EXAMPLES example_base_complex)
     add_test(NAME ${example} COMMAND ${example})

@@ -1,5 +1,4 @@
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
-find_package(OpenMesh REQUIRED CONFIG)  # not CGAL's FindOpenMesh module
+# Boost.Test and OpenMesh were found by the top-level CMakeLists.txt (QUADPART_TESTS_READY).
 
 # One Boost.Test executable for the whole library: every CGAL translation unit costs
 # 15 s or more to compile, so the suites share a binary and run as separate CTest
@@ -21,28 +20,38 @@ file(GLOB_RECURSE QUADPART_TEST_SOURCES CONFIGURE_DEPENDS
 add_executable(quadpart_tests test_main.cpp ${QUADPART_TEST_SOURCES})
 target_link_libraries(quadpart_tests PRIVATE quadpart::quadpart Boost::unit_test_framework OpenMeshCore)
 target_include_directories(quadpart_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(QUADPART_TEST_OPTIMISATION)
+  target_compile_options(quadpart_tests PRIVATE ${QUADPART_TEST_OPTIMISATION})
+endif()
 target_compile_definitions(quadpart_tests PRIVATE BOOST_TEST_DYN_LINK
   QUADPART_DATA_DIR="${QUADPART_DATA_DIR}"
   QUADPART_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
-# Build time (QUADPART_FAST_BUILD): the suites are compiled in unity batches of up to
-# three sources of one folder (names private to a test file must differ within its
-# folder) over
-# one precompiled header; test_main.cpp (BOOST_TEST_MODULE) and the OpenCASCADE test
-# (its own include path) are compiled alone.
+# Build time (QUADPART_FAST_BUILD): the suites are compiled as three large unity
+# translation units over one precompiled header. Code generation dominates, and a template
+# that several test files instantiate is generated once per translation unit, so few large
+# units cost far less than one per file (names private to a test file must differ across
+# all test files). The groups are balanced by compile time; test_main.cpp
+# (BOOST_TEST_MODULE) and the OpenCASCADE test (its own include path) are compiled alone.
 if(QUADPART_FAST_BUILD)
   set_target_properties(quadpart_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set(batch_size 3)  # sources per translation unit, never across folders
+  set(group_pipeline pipeline layout concepts geometry io)
+  set(group_bimonotone bimonotone fitting mesh structure)
+  set(group_tracing cut enumeration optimisation tracing)
   foreach(source IN LISTS QUADPART_TEST_SOURCES)
     get_filename_component(folder "${source}" DIRECTORY)
     get_filename_component(folder "${folder}" NAME)
-    if(NOT DEFINED count_${folder})
-      set(count_${folder} 0)
+    set(group "")
+    foreach(g pipeline bimonotone tracing)
+      if(folder IN_LIST group_${g})
+        set(group ${g})
+      endif()
+    endforeach()
+    if(NOT group)
+      message(FATAL_ERROR "test folder '${folder}' belongs to no unity group of test/CMakeLists.txt")
     endif()
-    math(EXPR batch "${count_${folder}} / ${batch_size}")
-    math(EXPR count_${folder} "${count_${folder}} + 1")
-    set_source_files_properties(${source} PROPERTIES UNITY_GROUP "${folder}_${batch}")
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP "tests_${group}")
   endforeach()
   target_precompile_headers(quadpart_tests PRIVATE
     ${PROJECT_SOURCE_DIR}/cmake/precompiled.h
@@ -77,7 +86,7 @@ else()
 endif()
 
 # Each top-level suite is its own CTest test.
-set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout layout_completion fitting enumeration optimisation cut bimonotone concepts pipeline)
+set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout layout_completion layout_completion_random fitting enumeration optimisation cut bimonotone concepts pipeline)
 foreach(suite IN LISTS QUADPART_TEST_SUITES)
   add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
 endforeach()
@@ -86,8 +95,4 @@ add_test(NAME all_suites_listed COMMAND ${CMAKE_COMMAND}
   -DTEST_BINARY=$<TARGET_FILE:quadpart_tests> "-DSUITES=${QUADPART_TEST_SUITES}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_suites.cmake)
 
-if(QUADPART_BUILD_EXAMPLES)
-  add_subdirectory(cli)
-  add_subdirectory(hostile)
-endif()
 add_subdirectory(install_consumer)

@@ -27,7 +27,7 @@ namespace {
 using Vector = std::vector<index_t>;
 using Flags = std::vector<std::uint8_t>;
 
-struct Named_mesh {
+struct Enum_named_mesh {
   std::string name;
   Polygon_soup soup;
 };
@@ -43,9 +43,9 @@ struct Collect {
 
 // Meshes whose naive enumeration is small enough (≤ 2·10^6 vectors): random
 // polyominoes, connected pieces of the generated closed meshes, and the unit box.
-const std::vector<Named_mesh>& small_cases() {
-  static const std::vector<Named_mesh> cases = [] {
-    std::vector<Named_mesh> r;
+const std::vector<Enum_named_mesh>& small_cases() {
+  static const std::vector<Enum_named_mesh> cases = [] {
+    std::vector<Enum_named_mesh> r;
     auto keep = [&r](std::string name, Polygon_soup s) {
       if (!check_quad_mesh(s).valid) return;
       Quad_mesh m = make_quad_mesh(s);
@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_SUITE(enumerate_motorcycle_graphs)
 
 BOOST_AUTO_TEST_CASE(enough_small_cases) {
   std::size_t rich = 0;
-  for (const Named_mesh& c : small_cases()) {
+  for (const Enum_named_mesh& c : small_cases()) {
     Quad_mesh m = make_quad_mesh(c.soup);
     rich += Motorcycle_graph_enumerator(m).coordinates().size() >= 8;
   }
@@ -114,7 +114,7 @@ BOOST_AUTO_TEST_CASE(enough_small_cases) {
 // is made of structured disks and costs what layout/path_cost.h says.
 BOOST_AUTO_TEST_CASE(bounds_enumerator_matches_naive) {
   std::size_t vectors = 0, graphs = 0, b4p_vectors = 0, max_graphs = 0;
-  for (const Named_mesh& c : small_cases()) {
+  for (const Enum_named_mesh& c : small_cases()) {
     BOOST_TEST_CONTEXT(c.name) {
       Quad_mesh m = make_quad_mesh(c.soup);
       Motorcycle_graph_enumerator e4(m, with_rule(Enumeration_rule::b4));
@@ -243,7 +243,7 @@ BOOST_AUTO_TEST_CASE(search_order_does_not_change_the_set) {
 // Eppstein's MCG (constant speed) is one of the enumerated graphs.
 BOOST_AUTO_TEST_CASE(eppstein_mcg_is_enumerated) {
   std::size_t checked = 0;
-  for (const Named_mesh& c : small_cases()) {
+  for (const Enum_named_mesh& c : small_cases()) {
     Quad_mesh m = make_quad_mesh(c.soup);
     Motorcycle_graph_enumerator e(m);
     const Flags mcg = trace_motorcycle_graph(m).edge_on_graph;
@@ -300,7 +300,7 @@ BOOST_AUTO_TEST_CASE(branch_and_bound_equals_exhaustive) {
   std::mt19937 rng(5);
   int cases = 0, differing_costs = 0;
   for (int k = 0; k < 60; ++k) {
-    const Named_mesh& base = small_cases()[(k * 7) % small_cases().size()];
+    const Enum_named_mesh& base = small_cases()[(k * 7) % small_cases().size()];
     Polygon_soup s = base.soup;
     perturb(s, rng, 0.15);
     if (!check_quad_mesh(s).valid) continue;

@@ -20,13 +20,13 @@ using namespace quadpart;
 
 namespace {
 
-struct Named_mesh {
+struct Shared_named_mesh {
   std::string name;
   Quad_mesh mesh;
 };
 
-std::vector<Named_mesh> curved_meshes() {
-  std::vector<Named_mesh> out;
+std::vector<Shared_named_mesh> curved_meshes() {
+  std::vector<Shared_named_mesh> out;
   out.push_back({"catmull_clark(box 3, 2)", make_quad_mesh(catmull_clark(make_subdivided_box(3), 2))});
   out.push_back({"l_shape(2)", make_quad_mesh(make_l_shape(2))});
   out.push_back({"stair(2)", make_quad_mesh(make_stair(2))});
@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(shared_sides_of_a_box_layout) {
 }
 
 BOOST_AUTO_TEST_CASE(whole_shared_sides_meet_exactly_with_least_squares) {
-  for (const Named_mesh& nm : curved_meshes()) {
+  for (const Shared_named_mesh& nm : curved_meshes()) {
     const Quad_mesh& m = nm.mesh;
     Patch_layout L = compute_patch_layout(m, trace_motorcycle_graph(m));
     BOOST_REQUIRE(L.checks.all());

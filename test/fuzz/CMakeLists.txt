@@ -1,7 +1,9 @@
 # libFuzzer targets (test/fuzz/README.md), built with -DQUADPART_FUZZ=ON by clang in a
 # build folder of their own (.ci/fuzz):
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DQUADPART_FUZZ=ON \
-#         -DQUADPART_BUILD_TESTS=OFF -DQUADPART_BUILD_EXAMPLES=OFF -DQUADPART_BUILD_BENCHMARKS=OFF
+#         -DQUADPART_BUILD_TESTS=OFF -DQUADPART_BUILD_BENCHMARKS=OFF
+# .ci/fuzz also builds the command-line tool there with ASan and UBSan
+# (QUADPART_SANITIZE) and runs the CLI and hostile-file tests with it.
 # CTest replays each seed corpus and the regression inputs (fuzz_replay_<target>).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "QUADPART_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
@@ -13,9 +15,10 @@ set(QUADPART_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined)
 foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE quadpart::quadpart)
-  # -O1 -g whatever the build type: sanitizer reports with lines, and fast enough to fuzz.
+  # -O1 and line tables whatever the build type: sanitizer reports with lines, fast enough
+  # to fuzz, and cheap to compile (full debug information of CGAL doubles the build).
   target_compile_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
-                         -fno-omit-frame-pointer -O1 -g)
+                         -fno-omit-frame-pointer -O1 -gline-tables-only)
   target_link_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})

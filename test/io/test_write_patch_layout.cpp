@@ -143,7 +143,7 @@ std::size_t check_patches_ply(const Quad_mesh& m, const std::vector<index_t>& fa
   return distinct.size();
 }
 
-std::vector<std::pair<std::string, Polygon_soup>> generated_meshes() {
+std::vector<std::pair<std::string, Polygon_soup>> layout_io_generated_meshes() {
   return {{"box", make_subdivided_box(4)},
           {"box_3x2x5", make_subdivided_box(3, 2, 5, {1, 1, 1})},
           {"grid", make_open_grid(6, 4)},
@@ -184,7 +184,7 @@ BOOST_AUTO_TEST_CASE(palette_colours_are_distinct) {
 }
 
 BOOST_AUTO_TEST_CASE(neighbouring_patches_differ_in_colour_on_generated_meshes) {
-  for (const auto& named : generated_meshes()) {
+  for (const auto& named : layout_io_generated_meshes()) {
     BOOST_TEST_CONTEXT(named.first) {
       const Quad_mesh m = make_quad_mesh(named.second);
       const Base_complex bc = compute_base_complex(m);

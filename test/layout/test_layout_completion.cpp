@@ -282,12 +282,12 @@ BOOST_AUTO_TEST_CASE(a_track_closing_on_itself) {
   (void)self;
 }
 
-// Random topologies: voxel unions with tunnels and removed faces (holes), fixed seeds.
-BOOST_AUTO_TEST_CASE(random_topologies_all_pipelines) {
+// Random topologies: voxel unions with tunnels and removed faces (holes), fixed seeds
+// 1..500, in two halves (two CTest tests that run side by side under `ctest -j2`).
+void random_topologies_all_pipelines(std::uint32_t first, std::uint32_t last) {
   const auto t0 = std::chrono::steady_clock::now();
-  const std::uint32_t count = 500;
   std::size_t completed = 0;
-  for (std::uint32_t seed = 1; seed <= count; ++seed) {
+  for (std::uint32_t seed = first; seed <= last; ++seed) {
     const Polygon_soup s = make_random_voxel_topology(seed, 3, 0, 3);
     const Quad_mesh m = make_quad_mesh(s);
     // enum on every fifth mesh (its enumeration dominates the time).
@@ -297,8 +297,15 @@ BOOST_AUTO_TEST_CASE(random_topologies_all_pipelines) {
     completed += L.checks.structured_disks ? 0 : 1;
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  BOOST_TEST_MESSAGE("random topologies: " << count << " meshes, " << completed << " needed completion (mcg), " << s << " s");
+  BOOST_TEST_MESSAGE("random topologies " << first << ".." << last << ": " << completed
+                     << " needed completion (mcg), " << s << " s");
   BOOST_TEST(completed > 0u);  // the property test must exercise completion
 }
 
+BOOST_AUTO_TEST_CASE(random_topologies_all_pipelines_seeds_1_to_250) { random_topologies_all_pipelines(1, 250); }
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(layout_completion_random)
+BOOST_AUTO_TEST_CASE(random_topologies_all_pipelines_seeds_251_to_500) { layout_completion::random_topologies_all_pipelines(251, 500); }
 BOOST_AUTO_TEST_SUITE_END()

@@ -12,7 +12,7 @@ using namespace quadpart_test;
 
 namespace {
 // Checks every table invariant on a validated mesh.
-void check_invariants(const Quad_mesh& m) {
+void check_topology_invariants(const Quad_mesh& m) {
   const Quad_topology& t = m.topology;
   int bad = 0;
   for (index_t h = 0; h < t.num_halfedges(); ++h) {
@@ -52,11 +52,11 @@ BOOST_AUTO_TEST_SUITE(mesh)
 BOOST_AUTO_TEST_SUITE(topology)
 
 BOOST_AUTO_TEST_CASE(invariants_on_generated_and_real_meshes) {
-  check_invariants(make_quad_mesh(make_subdivided_box(3)));
-  check_invariants(make_quad_mesh(make_open_grid(4, 3)));
-  check_invariants(make_quad_mesh(make_structured_torus(8, 6)));
+  check_topology_invariants(make_quad_mesh(make_subdivided_box(3)));
+  check_topology_invariants(make_quad_mesh(make_open_grid(4, 3)));
+  check_topology_invariants(make_quad_mesh(make_structured_torus(8, 6)));
   for (const Real_mesh& rm : real_meshes()) {
-    BOOST_TEST_CONTEXT(rm.file) { check_invariants(make_quad_mesh(read_real_mesh(rm.file))); }
+    BOOST_TEST_CONTEXT(rm.file) { check_topology_invariants(make_quad_mesh(read_real_mesh(rm.file))); }
   }
 }
 

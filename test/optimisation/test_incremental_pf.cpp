@@ -26,7 +26,7 @@ namespace {
 
 // An open tube: nu quads around, nv along; no extraordinary vertex, two boundary loops,
 // so the MCG leaves one annulus patch (compute_patch_layout splits it, thesis 3.3).
-Polygon_soup make_tube(int nu, int nv) {
+Polygon_soup pf_make_tube(int nu, int nv) {
   Polygon_soup s;
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i < nu; ++i) {
@@ -39,28 +39,28 @@ Polygon_soup make_tube(int nu, int nv) {
   return s;
 }
 
-struct Named_mesh {
+struct Pf_named_mesh {
   std::string name;
   Polygon_soup soup;
 };
 
-std::vector<Named_mesh> generated_meshes() {
-  std::vector<Named_mesh> g;
+std::vector<Pf_named_mesh> pf_generated_meshes() {
+  std::vector<Pf_named_mesh> g;
   g.push_back({"box k=6", make_subdivided_box(6)});
   g.push_back({"l_shape cc2", make_l_shape(2)});
   g.push_back({"stair cc2", make_stair(2)});
   g.push_back({"voxel_cross cc1", make_voxel_cross(1)});
   g.push_back({"voxel_ring cc2", make_voxel_ring(2)});
   g.push_back({"two_boxes k=5", make_two_boxes(5)});
-  g.push_back({"tube 24x10", make_tube(24, 10)});
+  g.push_back({"tube 24x10", pf_make_tube(24, 10)});
   g.push_back({"open grid 9x7", make_open_grid(9, 7)});
   return g;
 }
 
-std::vector<Named_mesh> all_meshes() {
-  std::vector<Named_mesh> all;
+std::vector<Pf_named_mesh> all_meshes() {
+  std::vector<Pf_named_mesh> all;
   for (const auto& rm : quadpart_test::real_meshes()) all.push_back({rm.file, quadpart_test::read_real_mesh(rm.file)});
-  for (auto& g : generated_meshes()) all.push_back(std::move(g));
+  for (auto& g : pf_generated_meshes()) all.push_back(std::move(g));
   return all;
 }
 
@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_SUITE(optimisation)
 // checked on the whole mesh); the incremental runs trace fewer operations.
 BOOST_AUTO_TEST_CASE(incremental_searches_equal_full_recomputation) {
   std::size_t flips = 0, removals = 0;
-  for (const Named_mesh& nm : all_meshes()) {
+  for (const Pf_named_mesh& nm : all_meshes()) {
     if (nm.name == "neptune.obj") continue; // the full recomputation takes ~10 s there; see the pipeline test
     BOOST_TEST_CONTEXT(nm.name) {
       Quad_mesh m = make_quad_mesh(nm.soup);
@@ -270,7 +270,7 @@ BOOST_AUTO_TEST_CASE(pf_cache_entries_equal_fresh_evaluations) {
 BOOST_AUTO_TEST_CASE(local_layout_check_equals_the_full_check) {
   std::size_t compared = 0, valid = 0, invalid = 0, full = 0;
   std::mt19937 rng(11);
-  for (const Named_mesh& nm : generated_meshes()) {
+  for (const Pf_named_mesh& nm : pf_generated_meshes()) {
     BOOST_TEST_CONTEXT(nm.name) {
       Quad_mesh m = make_quad_mesh(nm.soup);
       const Quad_topology& t = m.topology;

@@ -22,7 +22,7 @@ using namespace quadpart;
 namespace {
 
 // The open grid of make_open_grid(n, n): vertex (i, j) has index i + j (n + 1).
-index_t gv(int n, int i, int j) { return static_cast<index_t>(i + j * (n + 1)); }
+index_t trace_gv(int n, int i, int j) { return static_cast<index_t>(i + j * (n + 1)); }
 
 // The halfedge from vertex u to its neighbour w.
 index_t halfedge_between(const Quad_topology& t, index_t u, index_t w) {
@@ -37,7 +37,7 @@ Quad_mesh grid_mesh(int n) { return make_quad_mesh(make_open_grid(n, n)); }
 
 // A seed at grid vertex (i, j) heading one step (di, dj).
 index_t grid_seed(const Quad_topology& t, int n, int i, int j, int di, int dj) {
-  return halfedge_between(t, gv(n, i, j), gv(n, i + di, j + dj));
+  return halfedge_between(t, trace_gv(n, i, j), trace_gv(n, i + di, j + dj));
 }
 
 Tracing_options seeds_only(std::vector<index_t> seeds) {
@@ -144,15 +144,15 @@ BOOST_AUTO_TEST_CASE(right_hand_rule_both_readings) {
   check_path_shape(m, g);
   BOOST_TEST((g.paths[0].end == Path_end::right_hand_rule));
   BOOST_TEST(g.paths[0].blocking_path == 1);
-  BOOST_TEST(g.paths[0].vertices.back() == gv(n, 4, 4));
+  BOOST_TEST(g.paths[0].vertices.back() == trace_gv(n, 4, 4));
   BOOST_TEST((g.paths[1].end == Path_end::boundary));
-  BOOST_TEST(g.paths[1].vertices.back() == gv(n, 4, n));
+  BOOST_TEST(g.paths[1].vertices.back() == trace_gv(n, 4, n));
   o.right_hand_rule = Right_hand_rule::from_left_continues;
   Motorcycle_graph h = trace_motorcycle_graph(m, o);
   BOOST_TEST((h.paths[1].end == Path_end::right_hand_rule));
   BOOST_TEST(h.paths[1].blocking_path == 0);
   BOOST_TEST((h.paths[0].end == Path_end::boundary));
-  BOOST_TEST(h.paths[0].vertices.back() == gv(n, n, 4));
+  BOOST_TEST(h.paths[0].vertices.back() == trace_gv(n, n, 4));
   // The rule does not depend on seed order (ids), only on geometry.
   Motorcycle_graph r = trace_motorcycle_graph(m, seeds_only({b, a}));
   BOOST_TEST((r.paths[1].end == Path_end::right_hand_rule));
@@ -168,11 +168,11 @@ BOOST_AUTO_TEST_CASE(opposite_and_multiple_meetings) {
   BOOST_TEST((g2.paths[0].end == Path_end::opposite_meeting));
   BOOST_TEST((g2.paths[1].end == Path_end::opposite_meeting));
   BOOST_TEST(g2.paths[0].blocking_path == 1);
-  BOOST_TEST(g2.paths[0].vertices.back() == gv(n, 4, 4));
+  BOOST_TEST(g2.paths[0].vertices.back() == trace_gv(n, 4, 4));
   Motorcycle_graph g3 = trace_motorcycle_graph(m, seeds_only({a, b, c}));
   for (int p = 0; p < 3; ++p) {
     BOOST_TEST((g3.paths[p].end == Path_end::multiple_meeting));
-    BOOST_TEST(g3.paths[p].vertices.back() == gv(n, 4, 4));
+    BOOST_TEST(g3.paths[p].vertices.back() == trace_gv(n, 4, 4));
     BOOST_TEST(g3.paths[p].blocking_path == null_index);
   }
 }
@@ -189,8 +189,8 @@ BOOST_AUTO_TEST_CASE(head_on_in_the_middle_of_an_edge) {
     BOOST_TEST(g.paths[p].blocking_path == 1 - p);
     BOOST_TEST(g.paths[p].halfedges.size() == 2u);
   }
-  BOOST_TEST(g.paths[0].mid_edge_halfedge == halfedge_between(t, gv(n, 3, 4), gv(n, 4, 4)));
-  BOOST_TEST(g.paths[1].mid_edge_halfedge == halfedge_between(t, gv(n, 4, 4), gv(n, 3, 4)));
+  BOOST_TEST(g.paths[0].mid_edge_halfedge == halfedge_between(t, trace_gv(n, 3, 4), trace_gv(n, 4, 4)));
+  BOOST_TEST(g.paths[1].mid_edge_halfedge == halfedge_between(t, trace_gv(n, 4, 4), trace_gv(n, 3, 4)));
   BOOST_TEST(g.edge_on_graph[t.edge(g.paths[0].mid_edge_halfedge)] == 1);
 }
 
@@ -203,7 +203,7 @@ BOOST_AUTO_TEST_CASE(stops_on_a_vertex_traced_before) {
   BOOST_TEST((g.paths[0].end == Path_end::boundary));
   BOOST_TEST((g.paths[1].end == Path_end::traced_vertex));
   BOOST_TEST(g.paths[1].blocking_path == 0);
-  BOOST_TEST(g.paths[1].vertices.back() == gv(n, 4, 4));
+  BOOST_TEST(g.paths[1].vertices.back() == trace_gv(n, 4, 4));
   BOOST_TEST(g.paths[1].end_time == 3);
 }
 
@@ -215,8 +215,8 @@ BOOST_AUTO_TEST_CASE(a_vertex_being_left_at_the_same_time_is_traced) {
   // particle aiming at a vertex another reaches first does not block it.
   Motorcycle_graph g = trace_motorcycle_graph(m, seeds_only({grid_seed(t, n, 2, 4, 1, 0), grid_seed(t, n, 4, 7, 0, -1)}));
   BOOST_TEST((g.paths[1].end == Path_end::traced_vertex));
-  BOOST_TEST(g.paths[1].vertices.back() == gv(n, 4, 4));
-  BOOST_TEST(g.paths[0].vertices.back() == gv(n, n, 4));
+  BOOST_TEST(g.paths[1].vertices.back() == trace_gv(n, 4, 4));
+  BOOST_TEST(g.paths[0].vertices.back() == trace_gv(n, n, 4));
 }
 
 BOOST_AUTO_TEST_CASE(own_track_stops_a_particle) {
@@ -274,7 +274,7 @@ BOOST_AUTO_TEST_CASE(speed_control_meets_near_the_later_vertex) {
   // Edge (1,4)-(2,4) at speed 1, the rest at speed 1/2: A reaches (3,4) at time 3 and
   // leaves towards (4,4), which C left at time 2 towards A: they meet nearer (3,4).
   std::vector<double> theta(t.num_edges(), 45.0);
-  theta[t.edge(halfedge_between(t, gv(n, 1, 4), gv(n, 2, 4)))] = 90.0;
+  theta[t.edge(halfedge_between(t, trace_gv(n, 1, 4), trace_gv(n, 2, 4)))] = 90.0;
   const index_t a = grid_seed(t, n, 1, 4, 1, 0), c = grid_seed(t, n, 5, 4, -1, 0);
   Speed_control sc(theta);
   BOOST_TEST(sc.duration(t.edge(a)) == Speed_control::unit);
@@ -283,7 +283,7 @@ BOOST_AUTO_TEST_CASE(speed_control_meets_near_the_later_vertex) {
   check_path_shape(m, g);
   for (int p = 0; p < 2; ++p) {
     BOOST_TEST((g.paths[p].end == Path_end::head_on_near_vertex));
-    BOOST_TEST(g.paths[p].vertices.back() == gv(n, 3, 4));
+    BOOST_TEST(g.paths[p].vertices.back() == trace_gv(n, 3, 4));
     BOOST_TEST(g.paths[p].blocking_path == 1 - p);
   }
   BOOST_TEST(g.paths[0].halfedges.size() == 2u);
@@ -310,7 +310,7 @@ BOOST_AUTO_TEST_CASE(bad_seeds_are_refused) {
   BOOST_CHECK_THROW(trace_motorcycle_graph(box, o), Invalid_parameter);
   Quad_mesh grid = grid_mesh(4);
   Tracing_options b;
-  b.extra_seeds = {halfedge_between(grid.topology, gv(4, 0, 0), gv(4, 1, 0))};
+  b.extra_seeds = {halfedge_between(grid.topology, trace_gv(4, 0, 0), trace_gv(4, 1, 0))};
   BOOST_CHECK_THROW(trace_motorcycle_graph(grid, b), Invalid_parameter); // along the boundary
   b.extra_seeds = {grid_seed(grid.topology, 4, 1, 1, 1, 0), grid_seed(grid.topology, 4, 1, 1, 1, 0)};
   BOOST_CHECK_THROW(trace_motorcycle_graph(grid, b), Invalid_parameter); // twice
