@@ -23,7 +23,7 @@ namespace {
 void row(const std::string& file, double chi) {
   const Quad_mesh m = make_quad_mesh(read_polygon_soup(std::string(QUADPART_DATA_DIR) + "/" + file));
   Cut_and_merge_options o;
-  o.chi = chi;
+  o.cut.chi = chi;
   const auto t0 = std::chrono::steady_clock::now();
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
   const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -5,7 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 # in parallel).
 add_executable(quadpart_cli quadpart/main.cpp quadpart/cli_common.cpp quadpart/partition_command.cpp
                quadpart/bimonotone_command.cpp
-               quadpart/input_mesh.cpp quadpart/collection_command.cpp)
+               quadpart/input_mesh.cpp quadpart/collection_command.cpp quadpart/partition_setup.cpp)
 set_target_properties(quadpart_cli PROPERTIES OUTPUT_NAME quadpart)
 target_link_libraries(quadpart_cli PRIVATE quadpart::quadpart CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `--target quadpart` builds the tool and nothing else (README, quick start).

@@ -15,10 +15,8 @@
 
 // A user stage (concept PipelineStage): counts T-junctions of the current layout and
 // lists itself with them in `patches`.
-struct T_junction_count_stage {
+struct T_junction_count_stage : quadpart::No_parameters {
   static constexpr const char* name = "t_junctions";
-  static std::vector<std::string> keys() { return {}; }
-  void set(const std::string&, const quadpart::Parameter_values&) {}
   void check() const {}
   bool applies(const quadpart::Pipeline_state& s) const { return s.has_graph; }
   void run(quadpart::Pipeline_state& s, quadpart::Stage_record& record) const {

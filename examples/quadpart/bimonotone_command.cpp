@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "cli_common.h"
 #include "input_mesh.h"
+#include "partition_setup.h"
 #include "write_layout_json.h"
 
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
@@ -17,7 +18,6 @@
 #include <quadpart/io/write_step.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/parameter_table.h>
 #include <quadpart/partition_bimonotone.h>
 
 #include <nlohmann/json.hpp>
@@ -32,19 +32,6 @@
 #include <vector>
 
 namespace cli {
-
-//! The options of the pipeline from `--set` values (doc/manual.md, parameter table).
-static quadpart::Bimonotone_partition_options bimonotone_options(const quadpart::Parameter_values& params) {
-  const std::string p = "bimonotone";
-  quadpart::Bimonotone_partition_options o;
-  o.crease_angle = params.get_real("crease_angle", p);
-  o.nonflatness = params.get_real("nonflatness", p);
-  o.feature_length = static_cast<std::size_t>(params.get_integer("feature_length", p));
-  o.feature_neighbours = static_cast<std::size_t>(params.get_integer("feature_neighbours", p));
-  o.shape = params.get_real("shape", p);
-  o.planarity = params.get_real("planarity", p);
-  return o;
-}
 
 //! Corner vertices of a partition: grid points where its boundary turns, i.e. where
 //! one or three of the four surrounding cells belong to it, or two diagonal ones.
@@ -104,34 +91,26 @@ static void write_bimonotone_layout_json(const std::string& path, const quadpart
 }
 
 //! Runs the pipeline and writes DIR; returns the exit code (0 valid, 1 invalid layout).
-int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
-                                  const std::string& dir, bool ascii) {
+int run_bimonotone_command(const std::string& path, Partition_setup& setup, const std::string& dir, bool ascii) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
   using ordered_json = nlohmann::ordered_json;
   auto ms_between = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
-  const std::string pipeline = "bimonotone";
-  if (fit && params.get("fit", pipeline) == "interpolate")
-    throw Invalid_parameter("fit=interpolate applies to quad layouts: bi-monotone partitions are fitted by least squares "
-                            "over their bounding grid and trimmed (thesis 3.7); use fit=approximate (the default here)");
-  const Bimonotone_partition_options options = bimonotone_options(params);
-
+  const bool fit = setup.fit;
   auto t0 = Clock::now();
-  Input_mesh in = read_input_mesh(path, params, pipeline);
+  Input_mesh in = read_input_mesh(path, setup.tool.refine);
   const Quad_mesh& m = in.mesh;
   const Quad_mesh_report& input = in.report;
   auto t1 = Clock::now();
-  Bimonotone_partitioning r = partition_bimonotone(m, options);
+  Bimonotone_partitioning r = bimonotone_partitioning(setup.bimonotone.run(m));
   auto t2 = Clock::now();
   const Bimonotone_layout& L = r.layout;
 
   Partition_surfaces fitted;
   if (fit && L.checks.all()) {
-    Bimonotone_fit_options fo;
-    fo.control_ratio = params.get_real("control_ratio", pipeline);
-    fitted = fit_bimonotone_partitions(m, L, fo);
+    fitted = fit_bimonotone_partitions(m, L, setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options);
   }
   auto t3 = Clock::now();
 
@@ -142,7 +121,7 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
   std::size_t t_junctions = 0;
   for (index_t v = 0; v < t.num_vertices(); ++v)
     if (!t.is_isolated(v) && degree[v] == 3 && !t.is_extraordinary(v) && !t.is_boundary_vertex(v)) ++t_junctions;
-  const double feature_angle = params.get_real("feature_angle", pipeline);
+  const double feature_angle = setup.tool.coverage.angle;
   std::size_t feature_total = 0, feature_on_boundary = 0, curve_edges = 0, screened_edges = 0;
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (r.theta[e] > feature_angle) {
@@ -152,14 +131,13 @@ int run_bimonotone_command(const std::string& path, const quadpart::Parameter_va
     curve_edges += r.features.edge_is_feature[e] ? 1 : 0;
     screened_edges += (!r.edge_is_screened.empty() && r.edge_is_screened[e]) ? 1 : 0;
   }
-  const Path_cost_parameters cost{params.get_real("alpha", "emg"), params.get_real("epsilon", "emg")};
-  const double emg_cost = global_path_cost(r.graph, t, r.theta, cost);
+  const double emg_cost = global_path_cost(r.graph, t, r.theta, setup.bimonotone.cost);
 
   ordered_json report;
   report["schema_version"] = 1;
   report["input"] = input_json(input);
-  report["pipeline"] = pipeline;
-  report["parameters"] = parameters_json(params, pipeline, fit);
+  report["pipeline"] = setup.pipeline;
+  report["parameters"] = parameters_json(setup);
   report["patches"] = L.num_partitions();
   report["t_junctions"] = t_junctions;
   // The bi-monotone partitions are not bounded by motorcycle tracks: `paths` and

@@ -2,8 +2,6 @@
 #ifndef QUADPART_CLI_H
 #define QUADPART_CLI_H
 
-#include <quadpart/parameter_table.h>
-
 #include <string>
 #include <vector>
 
@@ -16,9 +14,8 @@ int run_partition_command(const std::string& path, const std::string& pipeline, 
                           bool fit, const std::string& dir, bool ascii = false);
 
 //! Throws `Invalid_parameter` for an unknown pipeline, key or value, or a key the
-//! pipeline does not read; returns the validated values.
-quadpart::Parameter_values validate_partition_arguments(const std::string& pipeline,
-                                                        const std::vector<std::string>& sets, bool fit);
+//! pipeline does not read.
+void validate_partition_arguments(const std::string& pipeline, const std::vector<std::string>& sets, bool fit);
 
 //! `quadpart partition MESH... --jobs N` with several meshes: one sub-folder per mesh
 //! and summary.csv / summary.json in `dir`; returns 0 when every mesh succeeded, 1
@@ -30,9 +27,17 @@ int run_collection_command(const std::vector<std::string>& meshes, const std::st
 //! Sub-folder names of a collection: file stems, `name-2`, `name-3`, ... on collisions.
 std::vector<std::string> collection_folders(const std::vector<std::string>& meshes);
 
-//! The bi-monotone pipeline of `quadpart partition` (thesis ch. 3).
-int run_bimonotone_command(const std::string& path, const quadpart::Parameter_values& params, bool fit,
-                           const std::string& dir, bool ascii = false);
+struct Partition_setup;
+
+//! The keys for `quadpart partition --help` and `quadpart parameters`: one line each, with
+//! unit, default (per pipeline where they differ), range and the pipelines that read it.
+std::string parameter_help();
+
+//! The manual's parameter table (doc/manual.md, between its marker comments), in Markdown.
+std::string parameter_markdown();
+
+//! The bi-monotone pipeline of `quadpart partition` (thesis ch. 3), configured by `setup`.
+int run_bimonotone_command(const std::string& path, Partition_setup& setup, const std::string& dir, bool ascii = false);
 
 } // namespace cli
 

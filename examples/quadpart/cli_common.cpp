@@ -117,19 +117,6 @@ nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input) {
           {"components", input.components}};
 }
 
-//! report.json `parameters`: every effective value of `pipeline` (and fitting), typed.
-nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& params, const std::string& pipeline,
-                                              bool fit) {
-  nlohmann::ordered_json pj = nlohmann::ordered_json::object();
-  for (const auto& kv : params.effective(pipeline, fit)) {
-    const quadpart::Parameter_spec& spec = *kv.first;
-    if (spec.kind == quadpart::Parameter_kind::real) pj[spec.key] = std::stod(kv.second);
-    else if (spec.kind == quadpart::Parameter_kind::integer) pj[spec.key] = std::stoll(kv.second);
-    else pj[spec.key] = kv.second;
-  }
-  return pj;
-}
-
 //! The deviation keys of report.json `fit`, appended to `fit`: `rms` and `max` of the
 //! union of both directions (doc/command_line.md), the bbox diagonal, relative values, each direction.
 void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_report& d) {

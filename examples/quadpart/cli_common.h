@@ -6,7 +6,6 @@
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
-#include <quadpart/parameter_table.h>
 
 #include <nlohmann/json.hpp>
 
@@ -50,10 +49,6 @@ nlohmann::ordered_json completion_json(const quadpart::Layout_completion& c);
 
 //! report.json `input` (doc/command_line.md), shared by every pipeline.
 nlohmann::ordered_json input_json(const quadpart::Quad_mesh_report& input);
-
-//! report.json `parameters`: every effective value of `pipeline` (and fitting), typed.
-nlohmann::ordered_json parameters_json(const quadpart::Parameter_values& params, const std::string& pipeline,
-                                       bool fit);
 
 //! The deviation keys of report.json `fit`, appended to `fit`: `rms` and `max` of the
 //! union of both directions (doc/command_line.md), the bbox diagonal, relative values, each direction.

@@ -18,12 +18,11 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 } // namespace
 
-Input_mesh read_input_mesh(const std::string& path, const quadpart::Parameter_values& params,
-                           const std::string& pipeline) {
+Input_mesh read_input_mesh(const std::string& path, quadpart::Refinement refine) {
   using namespace quadpart;
   Input_mesh in;
-  const std::string mode = params.get("refine", pipeline);
-  in.refinement = refinement_from_string(mode);
+  in.refinement = refine;
+  const std::string mode = refine == Refinement::linear ? "linear" : "catmull_clark";  // named only when refining
   auto t0 = std::chrono::steady_clock::now();
   // Without refinement the reader refuses the first non-quad face at once, naming its line
   // and the option; only then is the file read again as polygons, to tell a triangle mesh

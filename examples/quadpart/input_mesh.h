@@ -6,7 +6,6 @@
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/refine_polygon_soup.h>
-#include <quadpart/parameter_table.h>
 
 #include <nlohmann/json.hpp>
 
@@ -28,8 +27,7 @@ struct Input_mesh {
 //! Reads `path`, refuses a mostly non-quad mesh (pointing to a quad remesher) and, with
 //! refine=none, a non-quad face (naming the option); refines otherwise; validates.
 //! \throws quadpart::Invalid_input naming the file's element
-Input_mesh read_input_mesh(const std::string& path, const quadpart::Parameter_values& params,
-                           const std::string& pipeline);
+Input_mesh read_input_mesh(const std::string& path, quadpart::Refinement refine);
 
 //! refined.obj and refined_faces.txt in `dir` when the input was refined.
 void write_refinement(const std::string& dir, const Input_mesh& in);

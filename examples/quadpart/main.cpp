@@ -6,6 +6,7 @@
 //   quadpart demo --out DIR
 //   quadpart partition MESH --pipeline NAME [--set key=value]... [--fit] --out DIR
 //   quadpart partition MESH... --pipeline NAME [--set key=value]... [--fit] --out DIR [--jobs N]
+//   quadpart parameters [--markdown]
 //
 // Exit codes: 0 success, 2 invalid input or arguments (one line naming the offending
 // element on stderr), 1 an unexpected internal error.
@@ -16,7 +17,6 @@
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/make_quad_meshes.h>
-#include <quadpart/parameter_table.h>
 #include <quadpart/structure/base_complex.h>
 
 #include <CLI/CLI.hpp>
@@ -243,6 +243,11 @@ int main(int argc, char** argv) {
   part->add_flag("--fit", fit, "fit B-spline surfaces to the patches");
   part->add_flag("--ascii", ascii, "write patches.ply as ASCII (default: binary little-endian)");
   part->add_option("--out", out, "output folder")->required();
+  part->footer(cli::parameter_help());
+
+  bool markdown = false;
+  auto* params = app.add_subcommand("parameters", "print the parameter keys (--set) with unit, default and range");
+  params->add_flag("--markdown", markdown, "as the Markdown table of doc/manual.md");
 
   try {
     app.parse(argc, argv);
@@ -256,6 +261,10 @@ int main(int argc, char** argv) {
     if (*bc) return run_base_complex(mesh, out, ascii);
     if (*gen) return run_generate(shape, file, k);
     if (*demo) return run_demo(out);
+    if (*params) {
+      std::cout << (markdown ? cli::parameter_markdown() : cli::parameter_help());
+      return 0;
+    }
     if (*part && meshes.size() == 1) return cli::run_partition_command(meshes[0], pipeline, sets, fit, out, ascii);
     if (*part) return cli::run_collection_command(meshes, pipeline, sets, fit, out, jobs, ascii);
   } catch (const Invalid_input& e) {

@@ -3,6 +3,7 @@
 #include "cli.h"
 #include "cli_common.h"
 #include "input_mesh.h"
+#include "partition_setup.h"
 #include "progress_line.h"
 #include "write_layout_json.h"
 
@@ -21,7 +22,6 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/parameter_table.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
@@ -53,40 +53,39 @@ static double ms_between(std::chrono::steady_clock::time_point a, std::chrono::s
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-//! The motorcycle-graph pipelines mcg, emg and sc (issue "Motorcycle graphs").
-static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, const std::vector<double>& theta,
-                                                const std::string& pipeline, const quadpart::Parameter_values& params,
-                                                Progress_line& line) {
+//! A one-stage pipeline (mcg, emg, sc): its graph, layout and stage.
+template <class P, class Visitor>
+static void run_tracing_pipeline(const P& p, const quadpart::Quad_mesh& m, Visitor&& visitor, Partition_result& r) {
+  quadpart::Pipeline_state s = p.run(m, visitor);
+  r.graph = std::move(s.graph);
+  r.layout = std::move(s.layout);
+  const quadpart::Stage_record& x = s.stages.front();
+  r.global_cost = x.global_cost;
+  r.stages.push_back({{"name", x.name}, {"global_cost", x.global_cost}, {"paths", x.paths}, {"patches", x.patches}});
+}
+
+//! The partition of `setup.pipeline` (all but bimonotone).
+static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Partition_setup& setup, Progress_line& line) {
   using namespace quadpart;
   using Progress_visitor = Progress_visitor_t<Progress_event, Pipeline_state, Stage_record>;
+  const std::string& pipeline = setup.pipeline;
   Partition_result r;
   // Every layout is completed (layout/complete_layout.h): regions that are no structured
   // disk after the annulus split get extra fixed paths (report.json `completion`).
   line.show("quadpart: " + pipeline + " ...");
   if (pipeline == "mcg") {
-    r.graph = trace_motorcycle_graph(m);
+    run_tracing_pipeline(setup.mcg, m, Progress_visitor{&line}, r);
   } else if (pipeline == "emg") {
-    r.graph = trace_motorcycle_graph(m, {}, Constant_speed{}, Crease_branching(params.get_real("crease_angle", pipeline)));
+    run_tracing_pipeline(setup.emg, m, Progress_visitor{&line}, r);
   } else if (pipeline == "sc") {
-    r.graph = trace_motorcycle_graph(m, {}, Speed_control(theta, params.get_real("gamma", pipeline)));
+    run_tracing_pipeline(setup.sc, m, Progress_visitor{&line}, r);
   } else if (pipeline == "enum") {
     // Cut-and-merge enumeration (thesis 4.3): feature-curve particles, mesh cut until
     // U < chi, PMG/CMG, flat-boundary removal. A chi above the whole mesh's U gives the
     // whole-mesh enumeration of 4.3.1. When the merge does not converge (CMG bound,
     // max_graphs, time_limit_s, ...) the pf layout is written with
     // enumeration.converged = false and enumeration.fallback = "pf".
-    Cut_and_merge_options o;
-    o.chi = params.get_real("chi", pipeline);
-    o.feature_curve_angle = params.get_real("feature_curve_angle", pipeline);
-    o.min_feature_length = static_cast<std::size_t>(params.get_integer("min_feature_length", pipeline));
-    o.ev_clearance = static_cast<index_t>(params.get_integer("ev_clearance", pipeline));
-    o.eta = params.get_real("eta", pipeline);
-    o.alpha = params.get_real("alpha", pipeline);
-    o.epsilon = params.get_real("epsilon", pipeline);
-    o.max_graphs = static_cast<std::uint64_t>(params.get_integer("max_graphs", pipeline));
-    o.time_limit_s = params.get_real("time_limit_s", pipeline);
-    o.threads = static_cast<unsigned>(params.get_integer("threads", pipeline));
-    Cut_and_merge_partition cm = partition_cut_and_merge(m, o, Progress_visitor{&line});
+    Cut_and_merge_partition cm = cut_and_merge_partition(m, setup.enumeration.run(m, Progress_visitor{&line}));
     r.graph = std::move(cm.graph);
     r.layout = std::move(cm.layout);
     r.has_layout = true;
@@ -145,17 +144,9 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
     return r;
   } else if (pipeline == "pf") {
     // Thesis 4.2: feature-curve seeds + SC, greedy (or random) path flipping, flat-path removal.
-    Path_flipping_partition_options o;
-    o.feature_curve_angle = params.get_real("feature_curve_angle", pipeline);
-    o.min_feature_length = static_cast<std::size_t>(params.get_integer("min_feature_length", pipeline));
-    o.alpha = params.get_real("alpha", pipeline);
-    o.epsilon = params.get_real("epsilon", pipeline);
-    o.gamma = params.get_real("gamma", pipeline);
-    o.eta = params.get_real("eta", pipeline);
-    o.search = params.get("search", pipeline) == "random" ? Pf_search::random : Pf_search::greedy;
-    o.seed = static_cast<std::uint32_t>(params.get_integer("seed", pipeline));
-    if (params.is_set("features")) o.feature_edges = read_feature_edges(params.get("features", pipeline));
-    Path_flipping_partition pf = partition_path_flipping(m, o, Progress_visitor{&line});
+    if (!setup.tool.features.empty())  // the file is read here, by the tool, not by a stage
+      setup.pf.stage<Feature_curve_extraction_stage>().options.feature_edges = read_feature_edges(setup.tool.features);
+    Path_flipping_partition pf = path_flipping_partition(setup.pf.run(m, Progress_visitor{&line}));
     r.graph = std::move(pf.graph);
     r.layout = std::move(pf.layout);
     r.has_layout = true;
@@ -164,63 +155,42 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, co
                           {"patches", st.patches}, {"ms", st.milliseconds}});
     r.reference = {{"mcg", {{"global_cost", pf.reference_cost}, {"patches", pf.reference_patches},
                             {"paths", pf.reference_paths}}}};
-    Path_cost_parameters cost{o.alpha, o.epsilon};
-    r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
+    r.global_cost = global_path_cost(r.graph, m.topology, pf.theta, setup.pf.cost);
     return r;
   } else {
     throw Not_available("pipeline " + pipeline + " is not available yet");
   }
-  Path_cost_parameters cost{params.get_real("alpha", pipeline), params.get_real("epsilon", pipeline)};
-  if (!r.has_layout) {
-    r.layout = compute_patch_layout(m, r.graph);
-    complete_layout(m, r.graph, r.layout, theta, cost);
-  }
-  r.global_cost = global_path_cost(r.graph, m.topology, theta, cost);
-  r.stages.push_back({{"name", "tracing"},
-                      {"global_cost", r.global_cost},
-                      {"paths", r.graph.num_paths()},
-                      {"patches", r.layout.num_patches()}});
   return r;
 }
 
-quadpart::Parameter_values validate_partition_arguments(const std::string& pipeline,
-                                                        const std::vector<std::string>& sets, bool fit) {
-  using namespace quadpart;
-  const auto& names = pipeline_names();
-  if (std::find(names.begin(), names.end(), pipeline) == names.end())
-    throw Invalid_parameter("unknown pipeline '" + pipeline + "' (mcg, emg, sc, pf, enum or bimonotone)");
-  Parameter_values params;
-  for (const std::string& s : sets) params.set(s);
-  params.require_used_by(pipeline, fit);
-  return params;
+void validate_partition_arguments(const std::string& pipeline, const std::vector<std::string>& sets, bool fit) {
+  (void)make_partition_setup(pipeline, sets, fit);
 }
 
 int run_partition_command(const std::string& path, const std::string& pipeline,
                                  const std::vector<std::string>& sets, bool fit, const std::string& dir, bool ascii) {
   using namespace quadpart;
   using Clock = std::chrono::steady_clock;
-  const Parameter_values params = validate_partition_arguments(pipeline, sets, fit);
+  Partition_setup setup = make_partition_setup(pipeline, sets, fit);
   check_output_folder(dir);  // before any work: exit 2 naming the reason
-  if (pipeline == "bimonotone") return run_bimonotone_command(path, params, fit, dir, ascii);
+  if (pipeline == "bimonotone") return run_bimonotone_command(path, setup, dir, ascii);
 
   auto t0 = Clock::now();
-  Input_mesh in = read_input_mesh(path, params, pipeline);
+  Input_mesh in = read_input_mesh(path, setup.tool.refine);
   const Quad_mesh& m = in.mesh;
   const Quad_mesh_report& input = in.report;
   auto t1 = Clock::now();
   std::vector<double> theta = dihedral_angles(m);
   Progress_line line;
-  Partition_result r = run_motorcycle_pipeline(m, theta, pipeline, params, line);
+  Partition_result r = run_motorcycle_pipeline(m, setup, line);
   auto t2 = Clock::now();
   Patch_surfaces fitted;
   Deviation_report deviation;
   Patch_continuity continuity;
   std::string method;
   if (fit && r.layout.checks.all()) {
-    method = params.get("fit", pipeline);
-    Fit_options fo;
-    fo.method = method == "approximate" ? Fit_method::approximate : Fit_method::interpolate;
-    fo.approximation.control_ratio = params.get_real("control_ratio", pipeline);
+    method = setup.get("fit").text;
+    Fit_options fo = setup.fitting.stage<Patch_fitting_stage>().options;
     line.show("quadpart: fitting " + std::to_string(r.layout.num_patches()) + " patches ...");
     fo.progress = [&line](const Progress_event& e) { line.show("quadpart: fitting: " + e.detail, false); };
     fitted = fit_bspline_patches(m, r.layout, fo);
@@ -231,7 +201,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   auto t3 = Clock::now();
 
   const Patch_layout& L = r.layout;
-  const double feature_angle = params.get_real("feature_angle", pipeline);
+  const double feature_angle = setup.tool.coverage.angle;
   std::size_t feature_total = 0, feature_on_boundary = 0;
   for (index_t e = 0; e < m.topology.num_edges(); ++e)
     if (theta[e] > feature_angle) {
@@ -243,7 +213,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   report["schema_version"] = 1;
   report["input"] = input_json(input);
   report["pipeline"] = pipeline;
-  report["parameters"] = parameters_json(params, pipeline, fit);
+  report["parameters"] = parameters_json(setup);
   report["patches"] = L.num_patches();
   report["t_junctions"] = L.t_junctions;
   report["paths"] = r.graph.num_paths();
@@ -259,7 +229,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
   if (in.refinement != Refinement::none) report["refine"] = refinement_json(in);
   if (fit && !r.layout.checks.all()) {
-    report["fit"] = {{"method", params.get("fit", pipeline)}, {"error", "the layout is not valid: no surface fitted"}};
+    report["fit"] = {{"method", setup.get("fit").text}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
     // fit.rms / fit.max: the union of both directions (doc/command_line.md).
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};

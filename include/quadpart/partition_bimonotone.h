@@ -44,20 +44,17 @@
 
 namespace quadpart {
 
-//! Parameters of the `bimonotone` pipeline: the keys and defaults of the parameter table (doc/manual.md),
-//! then the readings and stage switches of this implementation.
+//! Options of the `bimonotone` pipeline: the options of its stages' algorithms (the keys
+//! are bound by the stages, pipeline/bimonotone_stages.h), then the stage switches. T_Γ,
+//! P_β and T_Γ0 are each read by two steps, which hold them apart: the key (e.g.
+//! `Pipeline::set("shape", ...)`) sets both.
 struct Bimonotone_partition_options {
-  double crease_angle = 40.0;          //!< T_ψ, degrees (3.3), key `crease_angle`
-  double nonflatness = 0.2;            //!< T_Γ (3.4.1, 3.6.2), key `nonflatness`
-  std::size_t feature_length = 6;      //!< T_φ, faces (3.4.1), key `feature_length`
-  std::size_t feature_neighbours = 2;  //!< T_ρ, edges (3.4.2), key `feature_neighbours`
-  double shape = 0.2;                  //!< P_β (3.5, 3.6.3; ζ ≤ P_β), key `shape`
-  double planarity = 0.001;            //!< T_Γ0 (3.6.1), key `planarity`: `Bimonotone_partition::planar`
-  // QRG readings (bimonotone/quadrivial_region_growing.h).
-  Qrg_bounds qrg_bounds = Qrg_bounds::widen;
-  Qrg_seed_choice qrg_seed_choice = Qrg_seed_choice::smallest_face;
-  std::uint32_t seed = 1;              //!< for `Qrg_seed_choice::random`, key `seed`
-  Qrg_chord_direction qrg_chord_direction = Qrg_chord_direction::across_features;
+  Crease_branching_options emg;            //!< T_ψ (3.3)
+  Feature_detection_options detection;     //!< T_Γ, T_φ, T_ρ (3.4) and its readings
+  Qrg_options qrg;                         //!< P_β (3.5) and the QRG readings (quadrivial_region_growing.h)
+  Screening_options screen;                //!< T_Γ of the screening (3.6.2)
+  Planar_detection_options planar;         //!< T_Γ0 of the planar flags (3.6.1)
+  Partition_configuration_options improvement;  //!< P_β, T_Γ0 of PCI (3.6.1, 3.6.3) and its readings
   // Stage switches: a switched-off stage is skipped and listed nowhere.
   bool feature_detection = true;       //!< 3.4; off: QRG sees no feature curve
   bool screening = true;               //!< 3.6.2; off: no EMG boundary becomes a feature
@@ -103,18 +100,27 @@ using Bimonotone_pipeline =
 template <class Traits = Bimonotone_region_traits>
 Bimonotone_pipeline<Traits> make_bimonotone_pipeline(const Bimonotone_partition_options& o, const Traits& traits = Traits()) {
   Bimonotone_pipeline<Traits> p(Emg_partition_stage{}, Region_measure_stage<Traits>(traits),
-                                Feature_detection_stage{}, Qrg_stage<Traits>(traits), Screening_stage{{o.nonflatness}},
+                                Feature_detection_stage{}, Qrg_stage<Traits>(traits), Screening_stage{},
                                 Planar_detection_stage<Traits>(traits), Pci_stage<Traits>(traits));
-  p.template stage<0>().options.crease_angle = o.crease_angle;
-  Feature_detection_options& fo = p.template stage<2>().options;
-  fo.nonflatness = o.nonflatness, fo.feature_length = o.feature_length, fo.feature_neighbours = o.feature_neighbours;
-  Qrg_options& qo = p.template stage<3>().options;
-  qo.shape = o.shape, qo.bounds = o.qrg_bounds, qo.seed_choice = o.qrg_seed_choice, qo.seed = o.seed;
-  qo.chord_direction = o.qrg_chord_direction;
-  p.template stage<5>().options.planarity = o.planarity;
-  p.template stage<6>().options.shape = o.shape, p.template stage<6>().options.planarity = o.planarity;
+  p.template stage<0>().options = o.emg;
+  p.template stage<2>().options = o.detection;
+  p.template stage<3>().options = o.qrg;
+  p.template stage<4>().options = o.screen;
+  p.template stage<5>().options = o.planar;
+  p.template stage<6>().options = o.improvement;
   p.template enable<2>(o.feature_detection), p.template enable<4>(o.screening), p.template enable<6>(o.pci);
   return p;
+}
+
+//! The result of a bi-monotone run from its state.
+inline Bimonotone_partitioning bimonotone_partitioning(Pipeline_state&& s) {
+  Bimonotone_state& b = s.bimonotone;
+  Bimonotone_partitioning r{std::move(s.graph), std::move(b.emg_layout), std::move(b.features),
+                            std::move(b.edge_is_screened), std::move(b.qrg_layout), std::move(b.layout), {},
+                            std::move(b.face_normals), std::move(b.face_nonflatness),
+                            std::move(b.edge_normal_difference), std::move(s.theta)};
+  for (const Stage_record& x : s.stages) r.stages.push_back(Bimonotone_stage{x.name, x.patches, x.milliseconds});
+  return r;
 }
 
 //! Runs the bi-monotone pipeline on a validated quad mesh.
@@ -123,14 +129,7 @@ Bimonotone_pipeline<Traits> make_bimonotone_pipeline(const Bimonotone_partition_
 template <class Traits = Bimonotone_region_traits>
 Bimonotone_partitioning partition_bimonotone(const Quad_mesh& m, const Bimonotone_partition_options& o,
                                              const Traits& traits = Traits()) {
-  Pipeline_state s = make_bimonotone_pipeline(o, traits).run(m);
-  Bimonotone_state& b = s.bimonotone;
-  Bimonotone_partitioning r{std::move(s.graph), std::move(b.emg_layout), std::move(b.features),
-                            std::move(b.edge_is_screened), std::move(b.qrg_layout), std::move(b.layout), {},
-                            std::move(b.face_normals), std::move(b.face_nonflatness),
-                            std::move(b.edge_normal_difference), std::move(s.theta)};
-  for (const Stage_record& x : s.stages) r.stages.push_back(Bimonotone_stage{x.name, x.patches, x.milliseconds});
-  return r;
+  return bimonotone_partitioning(make_bimonotone_pipeline(o, traits).run(m));
 }
 
 //! The bi-monotone pipeline on any FaceGraph: writes the final partition id of every face

@@ -22,7 +22,8 @@
 //! enumeration that ran are kept, but the graph is not an enumeration result.
 //!
 //! \code
-//!   quadpart::Cut_and_merge_options o;        // chi = 20, rho = 45, tau = 8, zeta = 10, eta = 0.1
+//!   quadpart::Cut_and_merge_options o;
+//!   o.cut.chi = 24;                           // the algorithms' own options structs
 //!   quadpart::Cut_and_merge_partition r = quadpart::partition_cut_and_merge(mesh, o);
 //!   // r.converged, r.layout, r.junctions_before / after, r.merge.enumerations ...
 //! \endcode
@@ -53,27 +54,26 @@
 
 namespace quadpart {
 
-//! Parameters of `enum`, with the keys and defaults of the parameter table (doc/manual.md).
+//! Options of `enum`: the options of its stages' algorithms (the keys are bound by the
+//! stages, pipeline/cut_and_merge_stages.h).
 struct Cut_and_merge_options {
-  double chi = 20;                      //!< χ, bits (4.3.2)
-  double feature_curve_angle = 45;      //!< ρ, degrees (4.3.3)
-  std::size_t min_feature_length = 8;   //!< τ, edges (4.3.3)
-  index_t ev_clearance = 10;            //!< ζ, edges (4.3.3)
-  double eta = 0.1;                     //!< η of the flat-boundary removal (4.2.3)
-  double alpha = 0.4;                   //!< α of F(W) (4.1)
-  double epsilon = 57.3;                //!< ε of F(W), degrees (4.1)
-  std::uint64_t max_graphs = 1000000000;  //!< graphs over all enumerations (max_graphs)
-  double time_limit_s = 600;            //!< seconds for cut and merge together (time_limit_s)
-  unsigned threads = 1;                 //!< threads of each enumeration (threads)
-  index_t max_iterations = 32;          //!< bound on PMG + CMG iterations
-  Enumeration_rule rule = Enumeration_rule::b4_prime;  //!< B4′ (4.3.1, improved algorithm)
-  bool count_start_position = false;    //!< c_i = length + 1 in U (cut/cut_mesh_recursively.h)
-  Mesh_cut_options energy;              //!< W_h, W_l, m_1, m_2, λ (4.3.2)
+  Path_cost_parameters cost;                 //!< α, ε of F(W) (4.1), for every stage and the fallback
+  Feature_particle_parameters particles;     //!< ρ, τ, ζ (4.3.3)
+  //! χ (4.3.2), c_i = length + 1 in U, the energy W_h, W_l, m_1, m_2, λ; U is measured on
+  //! the input mesh restricted to each sub-mesh (`Sub_mesh_complexity::restricted`).
+  //! `feature_particles` is not read: the particles of 4.3.3 are.
+  Recursive_cut_options cut = internal::restricted_cut_options();
+  //! B4′ (4.3.1, improved algorithm), `max_graphs` over all enumerations, `time_limit_s`
+  //! for cut and merge together, `threads` of each enumeration, the bound on PMG + CMG
+  //! iterations (`enumeration.cost`, `progress`: not read).
+  Merge_options merge;
+  Flat_path_removal_options removal;         //!< η of the flat-boundary removal (4.2.3; `cost`: not read)
   // Stage switches.
-  bool feature_curves = true;           //!< place feature-curve particles (4.3.3)
-  bool flat_path_removal = true;        //!< remove flat boundaries (η)
-  //! Options of the `pf` fallback (its own ρ default of 23°, 4.2.2.3); α, ε and η are
-  //! taken from above.
+  bool feature_curves = true;                //!< place feature-curve particles (4.3.3)
+  bool flat_path_removal = true;             //!< remove flat boundaries (η)
+  //! Options of the `pf` fallback, its own (its ρ is that of 4.2.2.3; its own η: the key `eta`
+  //! of `Pipeline::set` reaches both). Its `cost` is not read: the fallback measures G_W
+  //! with the α, ε above, as the enumeration does.
   Path_flipping_partition_options fallback;
 };
 
@@ -118,28 +118,21 @@ using Cut_and_merge_pipeline =
              typename Default::Get<Removal, Flat_path_removal_stage>::type,
              typename Default::Get<Fallback, Fallback_stage<Path_flipping_pipeline<>>>::type>;
 
-//! `enum` with the options `o`; the fallback is `pf` with `o.fallback`, α, ε and η from `o`.
+//! `enum` with the options `o`; the fallback is `pf` with `o.fallback` (α, ε: `o.cost`).
 inline Cut_and_merge_pipeline<> make_cut_and_merge_pipeline(const Cut_and_merge_options& o) {
   Cut_and_merge_pipeline<> p;
-  p.cost = {o.alpha, o.epsilon};
-  p.stage<0>().options = {o.feature_curve_angle, o.min_feature_length, o.ev_clearance};
-  p.stage<1>().options = {o.chi, o.count_start_position, o.energy};
-  p.stage<2>().options = {o.max_graphs, o.time_limit_s, o.threads, o.max_iterations, o.rule};
-  p.stage<3>().options.eta = o.eta;
-  Path_flipping_partition_options fallback = o.fallback;
-  fallback.alpha = o.alpha, fallback.epsilon = o.epsilon, fallback.eta = o.eta;
-  p.stage<4>().pipeline = make_path_flipping_pipeline(fallback);
+  p.cost = o.cost;
+  p.stage<0>().options = o.particles;
+  p.stage<1>().options = o.cut;
+  p.stage<2>().options = o.merge;
+  p.stage<3>().options = o.removal;
+  p.stage<4>().pipeline = make_path_flipping_pipeline(o.fallback);
   p.enable<0>(o.feature_curves), p.enable<3>(o.flat_path_removal);
   return p;
 }
 
-//! Runs `enum` on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees the
-//! stages and, with a `progress` member, every sub-mesh enumeration (progress.h).
-//! \throws Invalid_parameter for bad options.
-template <typename Visitor = Pipeline_visitor>
-Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {},
-                                                Visitor&& visitor = Visitor()) {
-  Pipeline_state s = make_cut_and_merge_pipeline(o).run(m, visitor);
+//! The result of an `enum` run on `m` from its state.
+inline Cut_and_merge_partition cut_and_merge_partition(const Quad_mesh& m, Pipeline_state&& s) {
   Cut_and_merge_state& c = s.cut_and_merge;
   Cut_and_merge_partition r;
   for (std::size_t k = 0; k < c.cut.sub_meshes.size(); ++k) {
@@ -157,6 +150,15 @@ Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_an
   for (const Stage_record& x : s.stages)
     if (x.name == Flat_path_removal_stage::name) r.t_flat_ms = x.milliseconds;
   return r;
+}
+
+//! Runs `enum` on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees the
+//! stages and, with a `progress` member, every sub-mesh enumeration (progress.h).
+//! \throws Invalid_parameter for bad options.
+template <typename Visitor = Pipeline_visitor>
+Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {},
+                                                Visitor&& visitor = Visitor()) {
+  return cut_and_merge_partition(m, make_cut_and_merge_pipeline(o).run(m, visitor));
 }
 
 } // namespace quadpart

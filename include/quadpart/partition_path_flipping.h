@@ -35,35 +35,30 @@
 
 namespace quadpart {
 
-//! Parameters of `pf`, with the keys and defaults of the parameter table (doc/manual.md).
+//! Options of `pf`: the options of its stages' algorithms (the keys are bound by the
+//! stages, pipeline/path_flipping_stages.h and tracing_stages.h).
 struct Path_flipping_partition_options {
-  double feature_curve_angle = 23.0;   //!< ρ, degrees (4.2.2.3)
-  std::size_t min_feature_length = 8;  //!< τ, edges (4.2.2.3)
-  //! Tagging of thesis 4.2.2.3: "edges of H sharing a quad element with feature curve
-  //! edges can be tagged" (left out of H, so that no two curves run one quad apart):
-  //! true tags, the thesis' "can" kept as an option. False, the default, follows 4.2.3
-  //! (discussion of Fig. 4.14): the deviation where a crease is spread over two parallel
-  //! edge lines "can be eliminated by ... not tagging the neighborhood of the feature
-  //! curves", and such creases end up on patch boundaries on both lines (feature coverage
-  //! θ > 45°, tagged → untagged: drillhole 0.920 → 0.989 with 43 → 62 patches against
-  //! MCG's 46; chair 0.56 → 0.88, neptune 0.76 → 0.85; ≥ 0.95 on all five CAD meshes).
-  //! Untagged curves close off a non-disk region on a few meshes (olympic, neptune); the
-  //! tracing then drops the curves next to it (optimisation/trace_with_feature_curves.h).
-  bool tag_feature_neighbours = false;
-  double alpha = 0.4;                  //!< α of F(W) (4.1)
-  double epsilon = 57.3;               //!< ε of F(W), degrees (4.1)
-  double gamma = 0.01;                 //!< γ of SC (4.2.2.1)
-  double eta = 0.1;                    //!< η of the flat-path removal (4.2.3)
-  Pf_search search = Pf_search::greedy; //!< `search`
-  std::uint32_t seed = 1;              //!< `seed` of the random search
-  //! `features=FILE`: user feature edges as pairs of 0-based vertex indices.
-  std::vector<std::pair<index_t, index_t>> feature_edges;
+  Path_cost_parameters cost;  //!< α, ε of F(W) (4.1), for every stage
+  //! ρ, τ (4.2.2.3), `extract` (seed the tracer with extracted curves), the user's
+  //! `feature_edges` (vertex pairs), and the tagging of 4.2.2.3: "edges of H sharing a
+  //! quad element with feature curve edges can be tagged" (left out of H, so that no two
+  //! curves run one quad apart), the thesis' "can" kept as `curves.tag_neighbours`. Off
+  //! here, following 4.2.3 (discussion of Fig. 4.14): the deviation where a crease is
+  //! spread over two parallel edge lines "can be eliminated by ... not tagging the
+  //! neighborhood of the feature curves", and such creases end up on patch boundaries on
+  //! both lines (feature coverage θ > 45°, tagged → untagged: drillhole 0.920 → 0.989 with
+  //! 43 → 62 patches against MCG's 46; chair 0.56 → 0.88, neptune 0.76 → 0.85; ≥ 0.95 on
+  //! all five CAD meshes). Untagged curves close off a non-disk region on a few meshes
+  //! (olympic, neptune); the tracing then drops the curves next to it
+  //! (optimisation/trace_with_feature_curves.h).
+  Feature_curve_extraction_options features;
+  Speed_control_tracing_options tracing;  //!< γ of SC (4.2.2.1), the tracer's options, the curve fallback
+  Path_flipping_options flipping;         //!< `search`, `seed` (its `cost`, `progress`: not read)
+  Flat_path_removal_options removal;      //!< η of the flat-path removal (4.2.3; its `cost`: not read)
   // Stage switches.
-  bool feature_curves = true;          //!< seed the tracer with extracted feature curves
   bool path_flipping = true;
   bool flat_path_removal = true;
-  bool trace_reference = true;         //!< also trace the plain MCG
-  Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
+  bool trace_reference = true;  //!< also trace the plain MCG
 };
 
 //! One entry of report.json's `stages`.
@@ -87,13 +82,27 @@ struct Path_flipping_partition {
   std::size_t pf_operations = 0, removed_paths = 0;
 };
 
-//! Share of the edges with θ > `angle_deg` that lie on a patch boundary (report.json
+//! Options of `feature_coverage` (report.json `feature_edges`, key `feature_angle`).
+struct Feature_coverage_options {
+  double angle = 45.0;  //!< degrees: edges with θ above it count as feature edges
+};
+
+//! The key `feature_angle`, a report metric: `Feature_coverage_options::angle`.
+inline const Parameter_bindings<Feature_coverage_options>& feature_coverage_bindings() {
+  static const Parameter_bindings<Feature_coverage_options> b = {
+      {{"feature_angle", "(report metric)", "deg", 0, 180,
+        "edges with dihedral angle above it count as feature edges in report.json"},
+       &Feature_coverage_options::angle}};
+  return b;
+}
+
+//! Share of the edges with θ > `o.angle` that lie on a patch boundary (report.json
 //! `feature_edges`); 1 when there is none.
 inline double feature_coverage(const Quad_topology& t, const std::vector<double>& theta, const Patch_layout& L,
-                               double angle_deg = 45.0) {
+                               const Feature_coverage_options& o = {}) {
   std::size_t total = 0, on = 0;
   for (index_t e = 0; e < t.num_edges(); ++e)
-    if (theta[e] > angle_deg) {
+    if (theta[e] > o.angle) {
       ++total;
       on += L.edge_is_patch_boundary[e] ? 1 : 0;
     }
@@ -112,23 +121,17 @@ using Path_flipping_pipeline =
 //! `pf` with the options `o`.
 inline Path_flipping_pipeline<> make_path_flipping_pipeline(const Path_flipping_partition_options& o) {
   Path_flipping_pipeline<> p;
-  p.cost = {o.alpha, o.epsilon};
-  p.stage<1>().options = {o.feature_curve_angle, o.min_feature_length, o.tag_feature_neighbours, o.feature_curves,
-                          o.feature_edges};
-  p.stage<2>().options = {o.gamma, o.right_hand_rule, {}};
-  p.stage<3>().options = {o.search, o.seed, o.right_hand_rule};
-  p.stage<4>().options = {o.eta, o.right_hand_rule};
+  p.cost = o.cost;
+  p.stage<1>().options = o.features;
+  p.stage<2>().options = o.tracing;
+  p.stage<3>().options = o.flipping;
+  p.stage<4>().options = o.removal;
   p.enable<0>(o.trace_reference), p.enable<3>(o.path_flipping), p.enable<4>(o.flat_path_removal);
   return p;
 }
 
-//! Runs the `pf` pipeline on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees
-//! the stages and, with a `progress` member, every path-flipping operation (progress.h).
-//! \throws Invalid_parameter for bad options.
-template <typename Visitor = Pipeline_visitor>
-Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {},
-                                                Visitor&& visitor = Visitor()) {
-  Pipeline_state s = make_path_flipping_pipeline(o).run(m, visitor);
+//! The result of a `pf` run from its state.
+inline Path_flipping_partition path_flipping_partition(Pipeline_state&& s) {
   Path_flipping_partition r;
   r.graph = std::move(s.graph), r.layout = std::move(s.layout), r.theta = std::move(s.theta);
   r.feature_curves = std::move(s.feature_curves), r.feature_curves_dropped = s.feature_curves_dropped;
@@ -139,6 +142,15 @@ Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_f
     r.stages.push_back(Pipeline_stage{x.name, x.global_cost, x.paths, x.patches, x.milliseconds});
   r.pf_operations = s.pf_operations, r.removed_paths = s.removed_paths;
   return r;
+}
+
+//! Runs the `pf` pipeline on a validated quad mesh; `visitor` (pipeline/pipeline.h) sees
+//! the stages and, with a `progress` member, every path-flipping operation (progress.h).
+//! \throws Invalid_parameter for bad options.
+template <typename Visitor = Pipeline_visitor>
+Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {},
+                                                Visitor&& visitor = Visitor()) {
+  return path_flipping_partition(make_path_flipping_pipeline(o).run(m, visitor));
 }
 
 } // namespace quadpart

@@ -103,7 +103,7 @@ BOOST_AUTO_TEST_CASE(diagonal_ridge_splits_the_patch_in_two) {
     BOOST_TEST_CONTEXT("n = " << n) {
       Quad_mesh m = make_quad_mesh(diagonal_ridge(n, 0.8));
       Bimonotone_partition_options o;
-      o.shape = 1.0;
+      o.qrg.shape = 1.0, o.improvement.shape = 1.0;
       Bimonotone_partitioning r = partition_bimonotone(m, o);
       check_result(m, r);
       BOOST_TEST(r.emg_layout.num_patches() == 1u);
@@ -158,7 +158,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(same_partitions_on_every_mesh_type, Mesh, quadpart
 BOOST_AUTO_TEST_CASE(stage_switches_and_traits) {
   Quad_mesh m = make_quad_mesh(diagonal_ridge(12, 0.8));
   Bimonotone_partition_options o;
-  o.shape = 1.0;
+  o.qrg.shape = 1.0, o.improvement.shape = 1.0;
   o.feature_detection = false;
   o.screening = false;
   o.pci = false;
@@ -169,7 +169,7 @@ BOOST_AUTO_TEST_CASE(stage_switches_and_traits) {
   BOOST_TEST(!r.layout.partitions[0].planar);
   // The literal ζ of the thesis formula (a traits swap) cannot grow the two triangles.
   Bimonotone_partition_options d;
-  d.shape = 1.0;
+  d.qrg.shape = 1.0, d.improvement.shape = 1.0;
   Bimonotone_partitioning lit =
       partition_bimonotone(m, d, Bimonotone_region_traits(Face_normal_mode::diagonals, Shape_value_denominator::thesis_formula));
   BOOST_TEST(lit.layout.checks.all());
@@ -186,16 +186,16 @@ BOOST_AUTO_TEST_CASE(planar_flags_and_bad_options) {
   BOOST_TEST(r.layout.num_partitions() == 6u);  // the box sides: screened edges, flat sides
   for (const auto& p : r.layout.partitions) BOOST_TEST(p.planar);
   Bimonotone_partition_options o;
-  o.shape = -1;
+  o.qrg.shape = -1;
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);
   o = {};
-  o.crease_angle = 200;
+  o.emg.crease_angle = 200;
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);
   o = {};
-  o.nonflatness = std::nan("");
+  o.detection.nonflatness = std::nan("");
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);
   o = {};
-  o.planarity = -0.5;
+  o.planar.planarity = -0.5;
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);
   // A structured torus is a valid input: its EMG is completed into disks.
   const Bimonotone_partitioning torus = partition_bimonotone(make_quad_mesh(make_structured_torus(8, 6)), {});

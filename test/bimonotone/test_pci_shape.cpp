@@ -250,7 +250,7 @@ BOOST_AUTO_TEST_CASE(real_meshes_fall_with_shape) {
       std::vector<std::size_t> count;
       for (double shape : {0.0, 0.2, 0.4, 0.6}) {
         Bimonotone_partition_options o;
-        o.shape = shape;
+        o.qrg.shape = shape, o.improvement.shape = shape;
         const Bimonotone_partitioning r = partition_bimonotone(m, o);
         BOOST_TEST(r.layout.checks.all(), "P_beta " << shape);
         count.push_back(r.layout.num_partitions());

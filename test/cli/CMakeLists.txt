@@ -18,6 +18,12 @@ add_test(NAME cli_partition_unknown_key COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DME
 add_test(NAME cli_partition_bad_value COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;pf\;--set\;alpha=abc\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=bad\ value
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# The manual's parameter table is generated from the bindings (quadpart parameters --markdown).
+add_test(NAME cli_parameter_table COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMANUAL=${PROJECT_SOURCE_DIR}/doc/manual.md
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/parameter_table.cmake)
+add_test(NAME cli_partition_help_lists_keys COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--help -DEXPECT_RC=0 -DEXPECT_TEXT=chi\ [bits]\ 20
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/demo -P ${CMAKE_CURRENT_SOURCE_DIR}/demo.cmake)
 
 # partition on a real mesh: outputs, report.json keys, determinism (two runs).

@@ -29,7 +29,21 @@ public:
   Stage_archetype(const Stage_archetype&) = default;
   Stage_archetype& operator=(const Stage_archetype&) = delete;
   static std::vector<std::string> keys() { return {"seed"}; }
-  void set(const std::string& key, const Parameter_values& v) { seed_ = v.get_integer(key, ""); }
+  const Parameter_info* parameter(const std::string& key) const {
+    static const Parameter_info seed = [] {
+      Parameter_info i{"seed", "", "integer", 0, 1000, "the archetype's seed"};
+      i.kind = Parameter_kind::integer;
+      return i;
+    }();
+    return key == "seed" ? &seed : nullptr;
+  }
+  void set(const std::string&, const Parameter_value& v) { seed_ = v.integer; }
+  Parameter_value get(const std::string&) const {
+    Parameter_value v;
+    v.kind = Parameter_kind::integer;
+    v.integer = seed_;
+    return v;
+  }
   void check() const {
     if (seed_ == 13) throw Invalid_parameter("archetype: seed 13");
   }
@@ -72,8 +86,8 @@ BOOST_AUTO_TEST_CASE(pipeline_stage_archetype) {
   p.set("seed", 7);   // owned by the archetype only
   p.set("eta", 0.5);  // owned by the flat-path removal
   BOOST_TEST(p.stage<Flat_path_removal_stage>().options.eta == 0.5);
-  BOOST_CHECK_THROW(p.set("chi", 10), Invalid_parameter);        // a table key no stage reads
-  BOOST_CHECK_THROW(p.set("no_such_key", 1), Invalid_parameter); // not in the table
+  BOOST_CHECK_THROW(p.set("chi", 10), Invalid_parameter);        // another pipeline's key: no stage reads it
+  BOOST_CHECK_THROW(p.set("no_such_key", 1), Invalid_parameter); // no stage binds it
   BOOST_CHECK_THROW(p.set("seed", -1), Invalid_parameter);       // outside the key's range
 
   const Pipeline_state s = p.run(m);

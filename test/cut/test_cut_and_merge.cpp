@@ -218,8 +218,8 @@ BOOST_AUTO_TEST_CASE(pmg_and_cmg_end_in_a_valid_graph_on_generated_meshes) {
   for (const Named_mesh& nm : generated_meshes()) {
     for (double chi : {2.0, 4.0}) {
       Cut_and_merge_options o;
-      o.chi = chi;
-      o.time_limit_s = 60;  // a blow-up fails the test (converged false) instead of hanging
+      o.cut.chi = chi;
+      o.merge.enumeration.time_limit_s = 60;  // a blow-up fails the test (converged false) instead of hanging
       const Cut_and_merge_partition r = partition_cut_and_merge(nm.mesh, o);
       BOOST_TEST_MESSAGE(nm.name << " chi=" << chi << ": sub-meshes " << r.sub_meshes.size() << ", iterations "
                                  << r.merge.iterations << ", graphs " << r.merge.graphs << ", t_enum " << r.t_enum_ms
@@ -232,7 +232,7 @@ BOOST_AUTO_TEST_CASE(pmg_and_cmg_end_in_a_valid_graph_on_generated_meshes) {
       check_whole_graph(nm.mesh, make_particle_set(nm.mesh, r.feature_particles.seeds), r.merge);
       // G_W never rises with the flat-boundary removal; the reported G_W is the graph's.
       BOOST_TEST(r.global_cost <= r.enumeration_cost + 1e-9);
-      BOOST_TEST(r.global_cost == global_path_cost(r.graph, nm.mesh.topology, r.theta, {o.alpha, o.epsilon}),
+      BOOST_TEST(r.global_cost == global_path_cost(r.graph, nm.mesh.topology, r.theta, o.cost),
                  boost::test_tools::tolerance(1e-9));
       BOOST_TEST(r.junctions_after <= r.junctions_before);
       if (chi == 2.0 && nm.name != "box4" && nm.name != "two_boxes3") BOOST_TEST(r.sub_meshes.size() > 1u, nm.name);
@@ -245,7 +245,7 @@ BOOST_AUTO_TEST_CASE(pmg_and_cmg_end_in_a_valid_graph_on_generated_meshes) {
 BOOST_AUTO_TEST_CASE(cut_and_merge_is_deterministic) {
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   Cut_and_merge_options o;
-  o.chi = 2;
+  o.cut.chi = 2;
   const Cut_and_merge_partition a = partition_cut_and_merge(m, o);
   const Cut_and_merge_partition b = partition_cut_and_merge(m, o);
   BOOST_TEST((a.layout.face_patch == b.layout.face_patch));
@@ -259,7 +259,7 @@ BOOST_AUTO_TEST_CASE(whole_mesh_enumeration_when_nothing_is_cut) {
   // the whole-mesh enumerator of 4.3.1 (box: the 12 cube edges).
   const Quad_mesh m = make_quad_mesh(make_subdivided_box(3));
   Cut_and_merge_options o;
-  o.chi = 64;
+  o.cut.chi = 64;
   o.flat_path_removal = false;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
   BOOST_TEST_REQUIRE(r.converged);
@@ -277,9 +277,9 @@ BOOST_AUTO_TEST_CASE(fallback_is_reported_honestly) {
   const Path_flipping_partition pf = partition_path_flipping(m);
   for (int which = 0; which < 2; ++which) {
     Cut_and_merge_options o;
-    o.chi = 2;
-    if (which == 0) o.max_graphs = 1;
-    else o.time_limit_s = 1e-9;
+    o.cut.chi = 2;
+    if (which == 0) o.merge.enumeration.max_graphs = 1;
+    else o.merge.enumeration.time_limit_s = 1e-9;
     const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
     BOOST_TEST(!r.converged);
     BOOST_TEST(r.fallback == "pf");
@@ -290,9 +290,9 @@ BOOST_AUTO_TEST_CASE(fallback_is_reported_honestly) {
   }
   // A CMG bound of one iteration on a mesh whose free particles need a second one.
   Cut_and_merge_options o;
-  o.chi = 2;
-  o.max_iterations = 1;
-  o.time_limit_s = 60;
+  o.cut.chi = 2;
+  o.merge.max_iterations = 1;
+  o.merge.enumeration.time_limit_s = 60;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
   if (!r.converged) {
     BOOST_TEST(r.fallback == "pf");
@@ -354,7 +354,7 @@ BOOST_AUTO_TEST_CASE(real_meshes_enumerate_without_fallback) {
     const double pf_cost = global_path_cost(pf.graph, m.topology, pf.theta);
     for (double chi : {20.0, 40.0}) {
       Cut_and_merge_options o;
-      o.chi = chi;
+      o.cut.chi = chi;
       const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
       BOOST_TEST_REQUIRE(r.converged, file << " chi " << chi << ": " << r.reason);
       BOOST_TEST(r.fallback.empty());

@@ -25,6 +25,7 @@ foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_${target} -runs=0 -timeout=10 -rss_limit_mb=2048 ${inputs})
 endforeach()
 # report.json `parameters` as the command-line tool writes it.
-target_sources(fuzz_parameters PRIVATE ${PROJECT_SOURCE_DIR}/examples/quadpart/cli_common.cpp)
+target_sources(fuzz_parameters PRIVATE ${PROJECT_SOURCE_DIR}/examples/quadpart/cli_common.cpp
+               ${PROJECT_SOURCE_DIR}/examples/quadpart/partition_setup.cpp)
 target_include_directories(fuzz_parameters PRIVATE ${PROJECT_SOURCE_DIR}/examples/quadpart)
 target_link_libraries(fuzz_parameters PRIVATE nlohmann_json::nlohmann_json)

@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (edges.size() > 64) return 0;  // the whole pipeline only on short files: many executions
   Path_flipping_partition_options o;
-  o.feature_edges = edges;
+  o.features.feature_edges = edges;
   const Path_flipping_partition r = partition_path_flipping(box, o);
   fuzz::require(r.layout.face_patch.size() == static_cast<std::size_t>(box.topology.num_faces()), "a patch per face");
   return 0;

@@ -1,13 +1,14 @@
-// Fuzz target (d): bytes -> `--set key=value` assignments (one a line, at most 8) ->
-// Parameter_values::set, then what the command-line tool and the library pipelines do
-// with them: require_used_by and report.json's typed `parameters` for every pipeline,
-// and Pipeline::set on the three thesis pipelines. Invalid_parameter is the answer.
+// Fuzz target (d): bytes -> `--set key=value` assignments (one a line, at most 8) -> the
+// command-line tool's setup of every pipeline (examples/quadpart/partition_setup.cpp:
+// each key parsed once against its binding and set through `Pipeline::set`), with and
+// without --fit, and report.json's typed `parameters`; then `Pipeline::set` on the three
+// thesis pipelines directly. Invalid_parameter is the answer.
 #include "fuzz_common.h"
 
-#include "cli_common.h"  // report.json `parameters` (examples/quadpart/cli_common.cpp)
+#include "cli_common.h"      // json_text (examples/quadpart/cli_common.cpp)
+#include "partition_setup.h"  // report.json `parameters`
 
 #include <quadpart/exceptions.h>
-#include <quadpart/parameter_table.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>
@@ -23,6 +24,13 @@ void offer(const std::string& key, const std::string& value) {
   P p;
   try {
     p.set(key, value);
+    const quadpart::Parameter_info& info = *p.parameter(key);
+    const quadpart::Parameter_value v = p.get(key);
+    fuzz::require(v.kind == info.kind, "the value has the key's kind");
+    if (v.kind == quadpart::Parameter_kind::real)
+      fuzz::require(std::isfinite(v.real) && v.real >= info.min && v.real <= info.max, "a real within its range");
+    if (v.kind == quadpart::Parameter_kind::integer)
+      fuzz::require(double(v.integer) >= info.min && double(v.integer) <= info.max, "an integer within its range");
   } catch (const quadpart::Invalid_parameter&) {
   }
 }
@@ -38,37 +46,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     assignments.push_back(text.substr(start, end - start));
     start = end + 1;
   }
-  Parameter_values values;
+  for (const std::string& pipeline : cli::pipeline_names())
+    for (bool fit : {false, true}) {
+      try {
+        const cli::Partition_setup s = cli::make_partition_setup(pipeline, assignments, fit);
+        (void)cli::json_text(cli::parameters_json(s));  // as report.json is written
+      } catch (const Invalid_parameter&) {
+      }
+    }
   for (const std::string& a : assignments) {
-    try {
-      values.set(a);
-    } catch (const Invalid_parameter&) {
-      continue;
-    }
-    const std::string key = a.substr(0, a.find('='));
-    const std::string value = a.substr(a.find('=') + 1);
-    const Parameter_spec* spec = find_parameter(key);
-    fuzz::require(spec != nullptr, "a key that was set is in the table");
-    fuzz::require(values.get(key, "pf") == value, "the value is kept as given");
-    if (spec->kind == Parameter_kind::real) {
-      const double x = values.get_real(key, "pf");
-      fuzz::require(std::isfinite(x) && x >= spec->min && x <= spec->max, "a real within its range");
-    } else if (spec->kind == Parameter_kind::integer) {
-      const double x = static_cast<double>(values.get_integer(key, "pf"));
-      fuzz::require(x >= spec->min && x <= spec->max, "an integer within its range");
-    }
-    if (spec->kind == Parameter_kind::path) continue;  // Pipeline::set would read the file
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
     offer<Path_flipping_pipeline<>>(key, value);
     offer<Cut_and_merge_pipeline<>>(key, value);
     offer<Bimonotone_pipeline<>>(key, value);
   }
-  for (const std::string& pipeline : pipeline_names())
-    for (bool fit : {false, true}) {
-      try {
-        values.require_used_by(pipeline, fit);
-      } catch (const Invalid_parameter&) {
-      }
-      (void)cli::json_text(cli::parameters_json(values, pipeline, fit));  // as report.json is written
-    }
   return 0;
 }

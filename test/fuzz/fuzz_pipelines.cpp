@@ -37,7 +37,8 @@ void check_face_ids(const std::vector<quadpart::index_t>& ids, std::size_t faces
 void run(const std::uint8_t* data, std::size_t size) {
   using namespace quadpart;
   fuzz::Byte_reader in(data, size);
-  const std::string pipeline = pipeline_names()[in.byte() % pipeline_names().size()];
+  static const std::vector<std::string> pipelines = {"mcg", "emg", "sc", "pf", "enum", "bimonotone"};
+  const std::string pipeline = pipelines[in.byte() % pipelines.size()];
   const std::uint8_t flags = in.byte();
   const bool fit = flags & 1, approximate = (flags & 2) != 0;
   Polygon_soup soup = fuzz::decode_soup(in);
@@ -67,14 +68,14 @@ void run(const std::uint8_t* data, std::size_t size) {
     graph = trace_motorcycle_graph(m, {}, Speed_control(theta, 0.01));
   } else if (pipeline == "pf") {
     Path_flipping_partition_options o;
-    if (flags & 4) o.search = Pf_search::random;
+    if (flags & 4) o.flipping.search = Pf_search::random;
     Path_flipping_partition r = partition_path_flipping(m, o);
     graph = std::move(r.graph);
     layout = std::move(r.layout);
   } else {
     Cut_and_merge_options o;  // small limits: one input stays well below the hang timeout
-    o.max_graphs = 2000;
-    o.time_limit_s = 2;
+    o.merge.enumeration.max_graphs = 2000;
+    o.merge.enumeration.time_limit_s = 2;
     Cut_and_merge_partition r = partition_cut_and_merge(m, o);
     graph = std::move(r.graph);
     layout = std::move(r.layout);

@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(pipelines_and_fitting_do_not_depend_on_a_power_of_two) {
   const Quad_mesh m = make_quad_mesh(soup);
   const Path_flipping_partition pf = partition_path_flipping(m);
   Cut_and_merge_options co;
-  co.max_graphs = 2000;
+  co.merge.enumeration.max_graphs = 2000;
   const Cut_and_merge_partition cm = partition_cut_and_merge(m, co);
   const Bimonotone_partitioning bm = partition_bimonotone(m, {});
   BOOST_REQUIRE(pf.layout.checks.all());

@@ -3,7 +3,8 @@
 #include "common/mesh_types.h"
 
 #include <quadpart/io/read_feature_edges.h>
-#include <quadpart/parameter_table.h>
+#include <quadpart/partition_path_flipping.h>
+#include <quadpart/pipeline/parameter_binding.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -44,17 +45,20 @@ BOOST_AUTO_TEST_CASE(feature_file_that_is_a_directory_is_refused) {
 }
 
 // "seed=\0om" passed validation (strtoll stopped at the NUL) and then made the report's
-// std::stoll throw std::invalid_argument: an internal error.
+// std::stoll throw std::invalid_argument: an internal error. Values are parsed once now
+// (pipeline/parameter_binding.h), the whole text or nothing.
 BOOST_AUTO_TEST_CASE(values_with_an_embedded_nul_are_refused) {
-  Parameter_values v;
+  Path_flipping_pipeline<> p;
   const std::string nul(1, '\0');
-  BOOST_TEST(throws_naming<Invalid_parameter>([&] { v.set("seed", nul + "om"); }, "not an integer"));
-  BOOST_TEST(throws_naming<Invalid_parameter>([&] { v.set("seed", "1" + nul + "2"); }, "not an integer"));
-  BOOST_TEST(throws_naming<Invalid_parameter>([&] { v.set("alpha", "0.5" + nul); }, "not a finite number"));
-  BOOST_TEST(throws_naming<Invalid_parameter>([&] { v.set("features", "a" + nul + "b"); }, "NUL"));
-  BOOST_TEST(!v.is_set("seed"));
-  v.set("seed", "12");
-  BOOST_TEST(v.get_integer("seed", "pf") == 12);
+  BOOST_TEST(throws_naming<Invalid_parameter>([&] { p.set("seed", nul + "om"); }, "not an integer"));
+  BOOST_TEST(throws_naming<Invalid_parameter>([&] { p.set("seed", "1" + nul + "2"); }, "not an integer"));
+  BOOST_TEST(throws_naming<Invalid_parameter>([&] { p.set("alpha", "0.5" + nul); }, "not a finite number"));
+  Parameter_info path{"features", "", "file", 0, 0, "a file"};
+  path.kind = Parameter_kind::path;
+  BOOST_TEST(throws_naming<Invalid_parameter>([&] { parse_parameter(path, "a" + nul + "b"); }, "NUL"));
+  BOOST_TEST(p.get("seed").integer == 1);
+  p.set("seed", "12");
+  BOOST_TEST(p.get("seed").integer == 12);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

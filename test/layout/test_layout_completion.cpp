@@ -138,7 +138,7 @@ std::vector<Pipeline_run> six_pipelines(bool with_enum = true) {
   if (with_enum)
     p.push_back({"enum", [](const Quad_mesh& m, bool& ok) {
                    Cut_and_merge_options o;
-                   o.time_limit_s = 30;
+                   o.merge.enumeration.time_limit_s = 30;
                    Cut_and_merge_partition r = partition_cut_and_merge(m, o);
                    ok = r.layout.checks.all();
                    return r.layout.face_patch;

@@ -241,13 +241,13 @@ BOOST_AUTO_TEST_CASE(fallbacks_on_untagged_real_curves) {
 // curves: valid on every real mesh, kept curves on patch boundaries, G_W never rising
 // from one stage to the next.
 BOOST_AUTO_TEST_CASE(untagged_and_tagged_pf_on_every_real_mesh) {
-  BOOST_TEST(!Path_flipping_partition_options().tag_feature_neighbours);
+  BOOST_TEST(!Path_flipping_partition_options().features.curves.tag_neighbours);
   for (const auto& rm : quadpart_test::real_meshes()) {
     const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(rm.file));
     for (bool tag : {false, true}) {
       BOOST_TEST_CONTEXT(rm.file << (tag ? " tagged" : " untagged")) {
         Path_flipping_partition_options o;
-        o.tag_feature_neighbours = tag;
+        o.features.curves.tag_neighbours = tag;
         const Path_flipping_partition r = partition_path_flipping(m, o);
         check_independent(m, r.layout);
         for (const Feature_curve& c : r.feature_curves)

@@ -99,7 +99,7 @@ BOOST_AUTO_TEST_CASE(feature_curve_type2_from_an_extraordinary_vertex) {
   Quad_mesh m = make_quad_mesh(s);
   BOOST_TEST(m.topology.is_extraordinary(pf_vertex_at(s, {1, 1, 1})));
   Path_flipping_partition_options o;
-  o.min_feature_length = 2;
+  o.features.curves.min_length = 2;
   Path_flipping_partition r = partition_path_flipping(m, o);
   BOOST_TEST(count_type(r.feature_curves, Feature_curve_type::type2) >= 1u);
   BOOST_TEST(r.feature_curves_dropped == 0u);
@@ -152,7 +152,7 @@ BOOST_AUTO_TEST_CASE(feature_curve_closed_ring_around_a_box) {
   // tagging (the default) and without.
   for (bool tag : {true, false}) {
     Path_flipping_partition_options o;
-    o.tag_feature_neighbours = tag;
+    o.features.curves.tag_neighbours = tag;
     Path_flipping_partition r = partition_path_flipping(m, o);
     check_pf_independent(m, r.layout);
     check_curves_on_boundaries(m, r);
@@ -170,10 +170,10 @@ BOOST_AUTO_TEST_CASE(feature_coverage_on_the_cad_meshes) {
       Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(file));
       const Patch_layout mcg = compute_patch_layout(m, trace_motorcycle_graph(m));
       Path_flipping_partition_options ot;
-      ot.tag_feature_neighbours = true;
+      ot.features.curves.tag_neighbours = true;
       Path_flipping_partition tagged = partition_path_flipping(m, ot);
       Path_flipping_partition_options o;
-      o.tag_feature_neighbours = false;
+      o.features.curves.tag_neighbours = false;
       Path_flipping_partition untagged = partition_path_flipping(m, o);
       const double cov_mcg = feature_coverage(m.topology, tagged.theta, mcg);
       const double cov_tagged = feature_coverage(m.topology, tagged.theta, tagged.layout);
@@ -192,13 +192,13 @@ BOOST_AUTO_TEST_CASE(user_feature_edges_are_integrated) {
   const int n = 12;
   Quad_mesh m = make_quad_mesh(make_open_grid(n, n));
   Path_flipping_partition_options o;
-  for (int j = 3; j < 9; ++j) o.feature_edges.push_back({5 + j * (n + 1), 5 + (j + 1) * (n + 1)});
+  for (int j = 3; j < 9; ++j) o.features.feature_edges.push_back({5 + j * (n + 1), 5 + (j + 1) * (n + 1)});
   Path_flipping_partition r = partition_path_flipping(m, o);
   BOOST_TEST(r.feature_curves.size() == 1u);
   BOOST_TEST(r.feature_curves[0].from_user);
   check_pf_independent(m, r.layout);
   check_curves_on_boundaries(m, r);
-  o.feature_edges = {{0, 14}};
+  o.features.feature_edges = {{0, 14}};
   BOOST_CHECK_THROW(partition_path_flipping(m, o), Invalid_parameter);
 }
 

@@ -40,7 +40,7 @@ BOOST_AUTO_TEST_CASE(every_sub_mesh_enumeration_reaches_the_visitor) {
   // chi = 2 cuts the L-shape into many sub-meshes; PMG and CMG enumerate each.
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   Cut_and_merge_options o;
-  o.chi = 2;
+  o.cut.chi = 2;
   std::vector<Progress_event> events;
   std::vector<std::string> stages;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o, Recorder{&events, &stages});
@@ -85,8 +85,8 @@ BOOST_AUTO_TEST_CASE(every_path_flipping_operation_reaches_the_visitor) {
 BOOST_AUTO_TEST_CASE(a_fallback_reports_to_the_enclosing_visitor) {
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   Cut_and_merge_options o;
-  o.chi = 2;
-  o.max_graphs = 1;  // the merge stops: pf runs as the fallback
+  o.cut.chi = 2;
+  o.merge.enumeration.max_graphs = 1;  // the merge stops: pf runs as the fallback
   std::vector<Progress_event> events;
   std::vector<std::string> stages;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o, Recorder{&events, &stages});

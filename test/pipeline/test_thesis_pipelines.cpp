@@ -152,7 +152,7 @@ BOOST_AUTO_TEST_CASE(enum_same_as_before) {
   for (const char* f : {"fandisk_pmp.off", "drillhole.off", "chair.obj", "lamp.obj"})
     check(f, make_quad_mesh(quadpart_test::read_real_mesh(f)), o);
   Cut_and_merge_options tiny = o;  // the pf fallback
-  tiny.max_graphs = 1;
+  tiny.merge.enumeration.max_graphs = 1;
   const Quad_mesh fandisk = make_quad_mesh(quadpart_test::read_real_mesh("fandisk_pmp.off"));
   BOOST_TEST(!partition_cut_and_merge(fandisk, tiny).converged);
   check("fandisk_pmp (fallback)", fandisk, tiny);
@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(bimonotone_same_as_before) {
 BOOST_AUTO_TEST_CASE(keys_reach_their_stages) {
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   Path_flipping_partition_options o;
-  o.eta = -3, o.feature_curve_angle = 30, o.gamma = 0.05;
+  o.removal.eta = -3, o.features.curves.angle = 30, o.tracing.speed.gamma = 0.05;
   Path_flipping_pipeline<> p;
   p.set("eta", -3.0), p.set("feature_curve_angle", 30.0), p.set("gamma", 0.05);
   BOOST_TEST(fingerprint(partition_path_flipping(m, o)) != fingerprint(partition_path_flipping(m)));
@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(keys_reach_their_stages) {
   BOOST_CHECK_THROW(p.set("chi", 10.0), Invalid_parameter);  // enum's key: no pf stage reads it
 
   Bimonotone_partition_options bo;
-  bo.shape = 0.6;
+  bo.qrg.shape = 0.6, bo.improvement.shape = 0.6;
   Bimonotone_pipeline<> q;
   q.set("shape", 0.6);  // reaches QRG and PCI
   BOOST_TEST(q.stage<3>().options.shape == 0.6);

@@ -5,7 +5,7 @@
 //!   U = log2 c_1 + log2 c_2 + … + log2 c_m
 //!
 //! of a sub-mesh, c_i the number of candidate positions of particle i, must be below χ
-//! (default 20; the thesis uses 20 and 40); a sub-mesh with U ≥ χ is cut in two
+//! (the thesis uses 20 and 40); a sub-mesh with U ≥ χ is cut in two
 //! (cut/cut_mesh.h) and each side, split into its connected components
 //! (cut/sub_mesh.h), is handled in turn.
 //!

@@ -32,6 +32,10 @@
 
 namespace quadpart {
 
+//! How B-spline surfaces are fitted: interpolation of the data points (quad patches
+//! only) or least squares (`Approximation_options`).
+enum class Fit_method { interpolate, approximate };
+
 struct Approximation_options {
   //! Control points per data point along each side (doc/decisions.md `control_ratio`).
   double control_ratio = 0.25;

@@ -65,6 +65,8 @@ enum class Trim_construction {
 };
 
 struct Bimonotone_fit_options {
+  //! Least squares only (thesis 3.7): `Fit_method::interpolate` is an `Invalid_parameter`.
+  Fit_method method = Fit_method::approximate;
   //! Control points per grid point along each side of the bounding rectangle (doc/decisions.md
   //! `control_ratio`), at least `min_control_points`; explicit counts override it.
   double control_ratio = 0.25;
@@ -283,6 +285,9 @@ private:
 //!         fit the mesh, a vertex develops to two grid points, or a partition is not a disk
 inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const Bimonotone_layout& layout,
                                                     const Bimonotone_fit_options& options = {}) {
+  if (options.method != Fit_method::approximate)
+    throw Invalid_parameter("fit_bimonotone_partitions: bi-monotone partitions are fitted by least squares over their "
+                            "bounding grid and trimmed (thesis 3.7); interpolation applies to quad layouts only");
   if (options.trim == Trim_construction::surface_intersection)
     throw Not_available("fit_bimonotone_partitions: trimming by surface intersection (thesis 3.7) is not built; "
                         "use Trim_construction::partition_boundary");

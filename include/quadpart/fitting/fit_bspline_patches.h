@@ -21,12 +21,10 @@
 
 namespace quadpart {
 
-enum class Fit_method { interpolate, approximate };
-
 struct Fit_options {
   Fit_method method = Fit_method::interpolate;
   Interpolation_options interpolation;   //!< free ends by default (thesis 4.2.3)
-  Approximation_options approximation;   //!< `control_ratio` 0.25 by default
+  Approximation_options approximation;   //!< `control_ratio` and the other least-squares options
   //! `approximate` only: two patches that share a whole side (`find_shared_sides`: no
   //! T-junction on it) share its boundary control points, so they meet exactly (G0).
   //! Each such side is fitted once as a least-squares clamped cubic through its two

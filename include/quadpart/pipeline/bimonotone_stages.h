@@ -43,7 +43,7 @@ inline void set_partitions(Stage_record& record, const char* name, std::size_t p
 //! The EMG (3.3: constant speed, crease branching at T_ψ, key `crease_angle`) and its
 //! patch layout (annuli split into disks). Writes: graph, layout, bimonotone.emg_layout,
 //! per-edge feature and screening flags (all 0); listed as "emg".
-struct Emg_partition_stage : Emg_tracing_stage {  // options, keys, set, check, applies: T_ψ
+struct Emg_partition_stage : Emg_tracing_stage {  // options, bindings, check, applies: T_ψ
   static constexpr const char* name = "emg";
   void run(Pipeline_state& s, Stage_record& record) const {
     Stage_record graph_record;  // the graph's G_W is report.json's `reference.emg`, not a stage
@@ -61,13 +61,11 @@ struct Emg_partition_stage : Emg_tracing_stage {  // options, keys, set, check, 
 //! normals. Writes: bimonotone.face_normals, face_nonflatness, edge_normal_difference, θ.
 //! Not listed.
 template <class Traits = Bimonotone_region_traits>
-struct Region_measure_stage {
+struct Region_measure_stage : No_parameters {
   static_assert(check_bimonotone_region_traits<Traits>(), "Traits must model BimonotoneRegionTraits");
   static constexpr const char* name = "region_measures";
   Traits traits;
   explicit Region_measure_stage(const Traits& t = Traits()) : traits(t) {}
-  static std::vector<std::string> keys() { return {}; }
-  void set(const std::string&, const Parameter_values&) {}
   void check() const {}
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record&) const {
@@ -82,14 +80,34 @@ struct Region_measure_stage {
 //! Feature regions and curves inside the EMG partitions (3.4; keys `nonflatness` T_Γ,
 //! `feature_length` T_φ, `feature_neighbours` T_ρ). Reads: bimonotone.emg_layout and the
 //! measures, θ. Writes: bimonotone.features; listed as "feature_detection" (EMG patches).
-struct Feature_detection_stage {
+namespace internal {
+//! T_Γ: one threshold of 3.4.1, read again by the screening of 3.6.2.
+inline Parameter_info nonflatness_info() {
+  return {"nonflatness", "T_Gamma, 3.4.1", "-", 0, 2, "faces with non-flatness above it are non-flat"};
+}
+//! P_β of QRG (3.5) and of partition growing (3.6.3).
+inline Parameter_info shape_info() {
+  return {"shape", "P_beta, 3.5", "-", 0, HUGE_VAL, "shape control of quadrivial region growing (zeta <= P_beta)"};
+}
+//! T_Γ0 of planar detection and merging (3.6.1).
+inline Parameter_info planarity_info() {
+  return {"planarity", "T_Gamma0, 3.6.1", "-", 0, 2, "partitions with non-flatness below it are planar"};
+}
+} // namespace internal
+
+struct Feature_detection_stage : Bound_parameters<Feature_detection_stage, Feature_detection_options> {
   static constexpr const char* name = "feature_detection";
   Feature_detection_options options;
-  static std::vector<std::string> keys() { return {"nonflatness", "feature_length", "feature_neighbours"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "nonflatness") options.nonflatness = internal::parameter_real(v, key);
-    else if (key == "feature_length") options.feature_length = static_cast<std::size_t>(internal::parameter_integer(v, key));
-    else options.feature_neighbours = static_cast<std::size_t>(internal::parameter_integer(v, key));
+  static const Bindings& bindings() {
+    using O = Feature_detection_options;
+    static const Bindings b = {
+        {internal::nonflatness_info(), &O::nonflatness},
+        {{"feature_length", "T_phi, 3.4.1", "faces", 0, 1e9, "non-flat regions shorter than this are not feature regions"},
+         &O::feature_length},
+        {{"feature_neighbours", "T_rho, 3.4.2", "edges", 0, 1e9,
+          "edges this close to a feature curve are tagged as its neighbours"},
+         &O::feature_neighbours}};
+    return b;
   }
   void check() const {
     if (!(options.nonflatness >= 0.0) || !std::isfinite(options.nonflatness))
@@ -106,19 +124,21 @@ struct Feature_detection_stage {
   }
 };
 
-//! Quadrivial region growing (3.5, Algorithm 1; keys `shape` P_β, `seed`) between the
-//! feature curves and the EMG edges. Reads: bimonotone.emg_layout, features. Writes:
-//! bimonotone.qrg_layout and layout; listed as "qrg".
+//! Quadrivial region growing (3.5, Algorithm 1; key `shape` P_β) between the feature
+//! curves and the EMG edges. Reads: bimonotone.emg_layout, features. Writes:
+//! bimonotone.qrg_layout and layout; listed as "qrg". `options.seed` counts only with
+//! `Qrg_seed_choice::random`, not the default: it has no key, so that no key is ever
+//! silently without effect.
 template <class Traits = Bimonotone_region_traits>
-struct Qrg_stage {
+struct Qrg_stage : Bound_parameters<Qrg_stage<Traits>, Qrg_options> {
   static constexpr const char* name = "qrg";
   Qrg_options options;
   Traits traits;
   explicit Qrg_stage(const Traits& t = Traits()) : traits(t) {}
-  static std::vector<std::string> keys() { return {"shape", "seed"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "shape") options.shape = internal::parameter_real(v, key);
-    else options.seed = static_cast<std::uint32_t>(internal::parameter_integer(v, key));
+  using Bindings = Parameter_bindings<Qrg_options>;
+  static const Bindings& bindings() {
+    static const Bindings b = {{internal::shape_info(), &Qrg_options::shape}};
+    return b;
   }
   void check() const {
     if (!(options.shape >= 0.0)) throw Invalid_parameter("shape (P_beta) must be non-negative, got " + std::to_string(options.shape));
@@ -139,13 +159,18 @@ struct Qrg_stage {
 //! keeps on its boundary. Reads: bimonotone.emg_layout, edge normal differences, layout.
 //! Writes: bimonotone.edge_is_screened, layout (its features now include the screened
 //! edges); listed as "screening".
-struct Screening_stage {
+struct Screening_stage;
+//! The options of `Screening_stage`.
+struct Screening_options {
+  double nonflatness = Feature_detection_options().nonflatness;  //!< T_Γ: the threshold of 3.4.1
+};
+struct Screening_stage : Bound_parameters<Screening_stage, Screening_options> {
   static constexpr const char* name = "screening";
-  struct Options {
-    double nonflatness = 0.2;  //!< T_Γ
-  } options;
-  static std::vector<std::string> keys() { return {"nonflatness"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.nonflatness = internal::parameter_real(v, key); }
+  Screening_options options;
+  static const Bindings& bindings() {
+    static const Bindings b = {{internal::nonflatness_info(), &Screening_options::nonflatness}};
+    return b;
+  }
   void check() const {}
   bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout; }
   void run(Pipeline_state& s, Stage_record& record) const {
@@ -163,16 +188,21 @@ struct Screening_stage {
 
 //! Planar partitions (3.6.1, the detection half; key `planarity` T_Γ0). Reads:
 //! bimonotone.layout, face normals. Writes: each partition's `planar` flag. Not listed.
+//! The options of `Planar_detection_stage`.
+struct Planar_detection_options {
+  double planarity = Partition_configuration_options().planarity;  //!< T_Γ0: PCI's (3.6.1)
+};
 template <class Traits = Bimonotone_region_traits>
-struct Planar_detection_stage {
+struct Planar_detection_stage : Bound_parameters<Planar_detection_stage<Traits>, Planar_detection_options> {
   static constexpr const char* name = "planar_detection";
-  struct Options {
-    double planarity = 0.001;  //!< T_Γ0
-  } options;
+  Planar_detection_options options;
   Traits traits;
   explicit Planar_detection_stage(const Traits& t = Traits()) : traits(t) {}
-  static std::vector<std::string> keys() { return {"planarity"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.planarity = internal::parameter_real(v, key); }
+  using Bindings = Parameter_bindings<Planar_detection_options>;
+  static const Bindings& bindings() {
+    static const Bindings b = {{internal::planarity_info(), &Planar_detection_options::planarity}};
+    return b;
+  }
   void check() const {
     if (!(options.planarity >= 0.0) || !std::isfinite(options.planarity))
       throw Invalid_parameter("planarity (T_Gamma0) must be a non-negative number, got " + std::to_string(options.planarity));
@@ -188,15 +218,16 @@ struct Planar_detection_stage {
 //! order; keys `shape` P_β, `planarity` T_Γ0), with the detected and screened curves as
 //! barriers. Reads: bimonotone.layout and measures. Writes: bimonotone.layout; listed as "pci".
 template <class Traits = Bimonotone_region_traits>
-struct Pci_stage {
+struct Pci_stage : Bound_parameters<Pci_stage<Traits>, Partition_configuration_options> {
   static constexpr const char* name = "pci";
   Partition_configuration_options options;
   Traits traits;
   explicit Pci_stage(const Traits& t = Traits()) : traits(t) {}
-  static std::vector<std::string> keys() { return {"shape", "planarity"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "shape") options.shape = internal::parameter_real(v, key);
-    else options.planarity = internal::parameter_real(v, key);
+  using Bindings = Parameter_bindings<Partition_configuration_options>;
+  static const Bindings& bindings() {
+    using O = Partition_configuration_options;
+    static const Bindings b = {{internal::shape_info(), &O::shape}, {internal::planarity_info(), &O::planarity}};
+    return b;
   }
   void check() const {}
   bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout; }

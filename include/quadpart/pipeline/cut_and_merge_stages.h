@@ -15,6 +15,7 @@
 #include <quadpart/cut/merge_motorcycle_graphs.h>
 #include <quadpart/cut/sub_mesh_base_complex.h>
 #include <quadpart/enumeration/feature_curve_particles.h>
+#include <quadpart/pipeline/path_flipping_stages.h>
 #include <quadpart/pipeline/pipeline.h>
 
 #include <chrono>
@@ -26,14 +27,18 @@ namespace quadpart {
 
 //! Feature-curve particles (4.3.3; keys `feature_curve_angle` ρ, `min_feature_length` τ,
 //! `ev_clearance` ζ). Reads: θ. Writes: cut_and_merge.feature_particles. Not listed.
-struct Feature_curve_particle_stage {
+struct Feature_curve_particle_stage : Bound_parameters<Feature_curve_particle_stage, Feature_particle_parameters> {
   static constexpr const char* name = "feature_particles";
-  Feature_particle_parameters options;  //!< ρ = 45°, τ = 8, ζ = 10
-  static std::vector<std::string> keys() { return {"feature_curve_angle", "min_feature_length", "ev_clearance"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "feature_curve_angle") options.angle = internal::parameter_real(v, key);
-    else if (key == "min_feature_length") options.min_length = static_cast<std::size_t>(internal::parameter_integer(v, key));
-    else options.ev_clearance = static_cast<index_t>(internal::parameter_integer(v, key));
+  Feature_particle_parameters options;  //!< ρ, τ, ζ (4.3.3)
+  static const Bindings& bindings() {
+    using O = Feature_particle_parameters;
+    static const Bindings b = {
+        {internal::feature_curve_angle_info(), &O::angle},
+        {internal::min_feature_length_info(), &O::min_length},
+        {{"ev_clearance", "zeta, 4.3.3", "edges", 0, 1e9,
+          "feature-curve particles keep this distance from extraordinary vertices"},
+         &O::ev_clearance}};
+    return b;
   }
   void check() const {}
   bool applies(const Pipeline_state&) const { return true; }
@@ -42,19 +47,28 @@ struct Feature_curve_particle_stage {
   }
 };
 
+namespace internal {
+inline Recursive_cut_options restricted_cut_options() {
+  Recursive_cut_options o;
+  o.complexity = Sub_mesh_complexity::restricted;
+  return o;
+}
+} // namespace internal
+
 //! Recursive mesh cut (4.3.2; key `chi`), U measured on the input mesh restricted to
-//! each sub-mesh's vertices (`Sub_mesh_complexity::restricted`). Reads:
+//! each sub-mesh's vertices (`Sub_mesh_complexity::restricted`, the default here). Reads:
 //! cut_and_merge.feature_particles. Writes: cut_and_merge.particles, cut, n_j before and
 //! after, per sub-mesh particles and junctions, t_cut_ms. Not listed.
-struct Mesh_cut_stage {
+//! `options.feature_particles` is not read: the particles of the state are.
+struct Mesh_cut_stage : Bound_parameters<Mesh_cut_stage, Recursive_cut_options> {
   static constexpr const char* name = "mesh_cut";
-  struct Options {
-    double chi = 20;                    //!< χ, bits
-    bool count_start_position = false;  //!< c_i = length + 1 in U (cut/cut_mesh_recursively.h)
-    Mesh_cut_options energy;            //!< W_h, W_l, m_1, m_2, λ
-  } options;
-  static std::vector<std::string> keys() { return {"chi"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.chi = internal::parameter_real(v, key); }
+  Recursive_cut_options options = internal::restricted_cut_options();  //!< χ, energy, ...
+  static const Bindings& bindings() {
+    static const Bindings b = {{{"chi", "chi, 4.3.2", "bits", 0, 64,
+                                 "sub-meshes are cut until their quasi-complexity is below chi", true},
+                                &Recursive_cut_options::chi}};
+    return b;
+  }
   void check() const {
     if (!(options.chi > 0)) throw Invalid_parameter("chi must be positive");
   }
@@ -67,11 +81,7 @@ struct Mesh_cut_stage {
     c.particles = make_particle_set(m, c.feature_particles.seeds);
     c.junctions_before = static_cast<index_t>(
         compute_sub_mesh_base_complex(m, {}, 0, c.particles.seeds, c.particles.stop_vertex).junctions.size());
-    Recursive_cut_options co;
-    co.chi = options.chi;
-    co.count_start_position = options.count_start_position;
-    co.energy = options.energy;
-    co.complexity = Sub_mesh_complexity::restricted;
+    Recursive_cut_options co = options;
     co.feature_particles = c.feature_particles.seeds;
     c.cut = cut_mesh_recursively(m, co);
     const index_t parts = static_cast<index_t>(c.cut.sub_meshes.size());
@@ -90,38 +100,33 @@ struct Mesh_cut_stage {
 //! run, covering cut and merge —, `threads`). Reads: cut_and_merge.particles and cut,
 //! θ, cost. Writes: on convergence graph, layout (constant speed), cut_and_merge.merge,
 //! converged, enumeration_cost, listed as "enumeration"; otherwise `failure`.
-struct Motorcycle_graph_merge_stage {
+//! `options.enumeration.cost` and `options.progress` are not read: the pipeline's α, ε
+//! and its visitor are; `time_limit_s` is what is left of it when the stage starts.
+struct Motorcycle_graph_merge_stage : Bound_parameters<Motorcycle_graph_merge_stage, Merge_options> {
   static constexpr const char* name = "enumeration";
-  struct Options {
-    std::uint64_t max_graphs = 1000000000;
-    double time_limit_s = 600;
-    unsigned threads = 1;
-    index_t max_iterations = 32;                         //!< bound on PMG + CMG iterations
-    Enumeration_rule rule = Enumeration_rule::b4_prime;  //!< B4′ (4.3.1, improved algorithm)
-  } options;
-  static std::vector<std::string> keys() { return {"max_graphs", "time_limit_s", "threads"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "max_graphs") options.max_graphs = static_cast<std::uint64_t>(internal::parameter_integer(v, key));
-    else if (key == "time_limit_s") options.time_limit_s = internal::parameter_real(v, key);
-    else options.threads = static_cast<unsigned>(internal::parameter_integer(v, key));
+  Merge_options options;  //!< rule B4′, max_graphs, time_limit_s, threads, max_iterations
+  static const Bindings& bindings() {
+    using O = Merge_options;
+    using E = Enumeration_options;
+    static const Bindings b = {
+        {{"max_graphs", "", "count", 1, 1e18, "limit on enumerated motorcycle graphs"}, &O::enumeration, &E::max_graphs},
+        {{"time_limit_s", "", "s", 0, HUGE_VAL, "limit on enumeration time", true}, &O::enumeration, &E::time_limit_s},
+        {{"threads", "", "count", 1, 1024, "threads of the enumerator"}, &O::enumeration, &E::threads}};
+    return b;
   }
   void check() const {
-    if (!(options.time_limit_s > 0)) throw Invalid_parameter("time_limit_s must be positive");
-    if (options.threads == 0) throw Invalid_parameter("threads must be at least 1");
+    if (!(options.enumeration.time_limit_s > 0)) throw Invalid_parameter("time_limit_s must be positive");
+    if (options.enumeration.threads == 0) throw Invalid_parameter("threads must be at least 1");
   }
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record& record) const {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     Cut_and_merge_state& c = s.cut_and_merge;
-    Merge_options mo;
-    mo.enumeration.rule = options.rule;
+    Merge_options mo = options;
     mo.enumeration.cost = s.cost;
-    mo.enumeration.threads = options.threads;
-    mo.enumeration.max_graphs = options.max_graphs;
-    const double left = options.time_limit_s - std::chrono::duration<double>(Clock::now() - s.start).count();
+    const double left = options.enumeration.time_limit_s - std::chrono::duration<double>(Clock::now() - s.start).count();
     mo.enumeration.time_limit_s = left > 0 ? left : 1e-9;
-    mo.max_iterations = options.max_iterations;
     mo.progress = s.progress;
     c.merge = merge_motorcycle_graphs(*s.mesh, s.theta, c.particles, c.cut.vertex_sub_mesh,
                                       static_cast<index_t>(c.cut.sub_meshes.size()), mo);
@@ -146,9 +151,11 @@ struct Fallback_stage {
   static constexpr const char* name = "fallback";
   P pipeline;                       //!< configured through `stage<...>()` or the keys below
   std::string fallback_name = "pf";
-  //! Keys forwarded to P (default: `eta`, as the thesis' pipelines share η).
+  //! Keys forwarded to P (`eta`, as the thesis' pipelines share η).
   static std::vector<std::string> keys() { return {"eta"}; }
-  void set(const std::string& key, const Parameter_values& v) { pipeline.set(key, v.get(key, "")); }
+  const Parameter_info* parameter(const std::string& key) const { return key == "eta" ? pipeline.parameter(key) : nullptr; }
+  void set(const std::string& key, const Parameter_value& v) { pipeline.set(key, v); }
+  Parameter_value get(const std::string& key) const { return pipeline.get(key); }
   void check() const {}
   bool applies(const Pipeline_state& s) const { return !s.failure.empty(); }
   void run(Pipeline_state& s, Stage_record& record) const {

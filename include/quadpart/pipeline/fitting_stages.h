@@ -22,13 +22,23 @@ namespace quadpart {
 
 //! B-spline surfaces of the quad patches. Reads: layout. Writes: fitting (surfaces,
 //! deviation, continuity); listed as "fitting" (patches = surfaces).
-struct Patch_fitting_stage {
+namespace internal {
+inline Parameter_info control_ratio_info() {
+  return {"control_ratio", "", "control points per data point", 1e-6, 1,
+          "control points per data point along each side (fit=approximate)"};
+}
+} // namespace internal
+
+struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> {
   static constexpr const char* name = "fitting";
-  Fit_options options;  //!< interpolation by default (doc/decisions.md key `fit`)
-  static std::vector<std::string> keys() { return {"fit", "control_ratio"}; }
-  void set(const std::string& key, const Parameter_values& v) {
-    if (key == "fit") options.method = v.get(key, "") == "approximate" ? Fit_method::approximate : Fit_method::interpolate;
-    else options.approximation.control_ratio = internal::parameter_real(v, key);
+  Fit_options options;  //!< interpolation by default (key `fit`)
+  static const Bindings& bindings() {
+    static const Bindings b = {
+        {{"fit", "", "-", 0, 0, "B-spline fitting method"},
+         &Fit_options::method,
+         {{"interpolate", Fit_method::interpolate}, {"approximate", Fit_method::approximate}}},
+        {internal::control_ratio_info(), &Fit_options::approximation, &Approximation_options::control_ratio}};
+    return b;
   }
   void check() const {}
   bool applies(const Pipeline_state& s) const { return s.has_graph && s.failure.empty(); }
@@ -51,11 +61,19 @@ struct Patch_fitting_stage {
 
 //! Trimmed least-squares surfaces of the bi-monotone partitions (3.7). Reads:
 //! bimonotone.layout. Writes: fitting.partitions; listed as "fitting".
-struct Bimonotone_fitting_stage {
+struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bimonotone_fit_options> {
   static constexpr const char* name = "fitting";
   Bimonotone_fit_options options;
-  static std::vector<std::string> keys() { return {"control_ratio"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.control_ratio = internal::parameter_real(v, key); }
+  static const Bindings& bindings() {
+    static const Bindings b = {
+        {{"fit", "", "-", 0, 0,
+          "B-spline fitting method: bi-monotone partitions are fitted by least squares over their bounding grid "
+          "and trimmed (thesis 3.7), interpolation applies to quad layouts only"},
+         &Bimonotone_fit_options::method,
+         {{"approximate", Fit_method::approximate}}},
+        {internal::control_ratio_info(), &Bimonotone_fit_options::control_ratio}};
+    return b;
+  }
   void check() const {}
   bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout && s.failure.empty(); }
   void run(Pipeline_state& s, Stage_record& record) const {

@@ -11,17 +11,19 @@
 //!   quadpart::Pipeline_state s = p.run(mesh);
 //! \endcode
 //!
-//! Parameters: the keys of the parameter table (doc/manual.md) (parameter_table.h), validated there, go to
-//! every stage that lists the key in `keys()`; `alpha` and `epsilon` (F(W), 4.1) belong
-//! to the pipeline itself, since every stage that measures G_W uses them. A key no stage
-//! of this pipeline owns is an `Invalid_parameter` naming the key and the stages, never
-//! ignored. Options outside the table are reached at compile time through `stage<S>()`.
+//! Parameters: a stage binds run-time keys to members of its options
+//! (pipeline/parameter_binding.h); `set` parses a value once against the key's binding and
+//! hands it to every stage that owns the key. `alpha` and `epsilon` (F(W), 4.1) belong to
+//! the pipeline itself (`cost`), since every stage that measures G_W uses them. A key no
+//! stage of this pipeline owns is an `Invalid_parameter` naming the key and the stages,
+//! never ignored. Options without a key are reached at compile time through `stage<S>()`.
 #ifndef QUADPART_PIPELINE_PIPELINE_H
 #define QUADPART_PIPELINE_PIPELINE_H
 
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
-#include <quadpart/parameter_table.h>
+#include <quadpart/layout/path_cost.h>
+#include <quadpart/pipeline/parameter_binding.h>
 #include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/progress.h>
 
@@ -59,9 +61,12 @@ struct is_pipeline_stage : std::false_type {};
 template <typename S>
 struct is_pipeline_stage<
     S, std::void_t<decltype(static_cast<const char*>(S::name)),
-                   decltype(std::vector<std::string>(S::keys())),
+                   decltype(std::vector<std::string>(std::declval<const S&>().keys())),
+                   decltype(static_cast<const Parameter_info*>(
+                       std::declval<const S&>().parameter(std::declval<const std::string&>()))),
                    decltype(std::declval<S&>().set(std::declval<const std::string&>(),
-                                                   std::declval<const Parameter_values&>())),
+                                                   std::declval<const Parameter_value&>())),
+                   decltype(Parameter_value(std::declval<const S&>().get(std::declval<const std::string&>()))),
                    decltype(std::declval<const S&>().check()),
                    decltype(bool(std::declval<const S&>().applies(std::declval<const Pipeline_state&>()))),
                    decltype(std::declval<const S&>().run(std::declval<Pipeline_state&>(),
@@ -83,10 +88,18 @@ constexpr std::size_t index_of() {
   return hits == 1 ? at : sizeof...(Ts);
 }
 
-//! Parses a validated value of the parameter table.
-inline double parameter_real(const Parameter_values& v, const std::string& key) { return v.get_real(key, ""); }
-inline long long parameter_integer(const Parameter_values& v, const std::string& key) { return v.get_integer(key, ""); }
 } // namespace internal
+
+//! The pipeline-wide keys: α and ε of F(W) (thesis 4.1), members of `Path_cost_parameters`.
+inline const Parameter_bindings<Path_cost_parameters>& path_cost_bindings() {
+  static const Parameter_bindings<Path_cost_parameters> b = {
+      {{"alpha", "alpha, 4.1", "-", 0, HUGE_VAL,
+        "weight of the flat-edge count D(W) in the path cost F(W) = -C(W) + alpha D(W)"},
+       &Path_cost_parameters::alpha},
+      {{"epsilon", "epsilon, 4.1", "deg", 0, 180, "edges with dihedral angle at most epsilon count as flat in D(W)"},
+       &Path_cost_parameters::epsilon}};
+  return b;
+}
 
 //! True when `S` models `PipelineStage` (doc/concepts/PipelineStage.md).
 template <typename S>
@@ -117,33 +130,53 @@ public:
   //! α and ε of F(W) for every stage (4.1).
   Path_cost_parameters cost;
 
-  //! Sets a key of the parameter table (doc/manual.md) for the stages that own it.
-  //! \throws Invalid_parameter for an unknown key, a bad value, or a key no stage uses
+  //! Parses `value` once against the binding of `key` and sets it in every stage that owns
+  //! the key (α and ε: in `cost`).
+  //! \throws Invalid_parameter for a key no stage owns, or a value that does not parse or
+  //! lies outside the key's range
   void set(const std::string& key, const std::string& value) {
-    Parameter_values v;
-    v.set(key, value);  // validates against parameter_table()
-    bool used = false;
-    if (key == "alpha") cost.alpha = v.get_real(key, ""), used = true;
-    if (key == "epsilon") cost.epsilon = v.get_real(key, ""), used = true;
-    std::apply([&](auto&... s) { ((used = offer(s, key, v) || used), ...); }, stages_);
-    if (!used) {
+    const Parameter_info* info = parameter(key);
+    if (!info) {
       std::string names;
       std::apply([&](const auto&... s) { ((names += (names.empty() ? "" : ", ") + std::string(s.name)), ...); },
                  stages_);
-      throw Invalid_parameter("parameter '" + key + "' is read by none of this pipeline's stages (" + names + ")");
+      throw Invalid_parameter("parameter '" + internal::printable(key) + "' is read by none of this pipeline's stages (" +
+                              names + ")");
     }
+    set(key, parse_parameter(*info, value));
   }
-  void set(const std::string& key, double value) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    set(key, std::string(buffer));
+  //! Sets a value parsed by `parse_parameter(*parameter(key), ...)`.
+  void set(const std::string& key, const Parameter_value& v) {
+    if (const auto* b = find_binding(path_cost_bindings(), key)) b->assign(cost, v);
+    std::apply([&](auto&... s) { ((s.parameter(key) ? s.set(key, v) : void()), ...); }, stages_);
   }
+  void set(const std::string& key, double value) { set(key, internal::shortest_number(value)); }
   void set(const std::string& key, const char* value) { set(key, std::string(value)); }
   void set(const std::string& key, int value) { set(key, std::to_string(value)); }
 
+  //! The binding documentation of `key` (range, unit, ...), or null when no stage owns it.
+  const Parameter_info* parameter(const std::string& key) const {
+    if (const auto* b = find_binding(path_cost_bindings(), key)) return &b->info();
+    const Parameter_info* info = nullptr;
+    std::apply([&](const auto&... s) { ((info = info ? info : s.parameter(key)), ...); }, stages_);
+    return info;
+  }
+  //! The effective value of `key` (the first stage owning it; α, ε: `cost`).
+  //! \throws Invalid_parameter for a key no stage owns
+  Parameter_value get(const std::string& key) const {
+    if (const auto* b = find_binding(path_cost_bindings(), key)) return b->value(cost);
+    Parameter_value v;
+    bool found = false;
+    std::apply([&](const auto&... s) { ((!found && s.parameter(key) ? (v = s.get(key), found = true) : false), ...); },
+               stages_);
+    if (!found) throw Invalid_parameter("parameter '" + internal::printable(key) + "' is read by none of this pipeline's stages");
+    return v;
+  }
+
   //! Every key some stage (or the pipeline) reads.
   std::vector<std::string> keys() const {
-    std::vector<std::string> k = {"alpha", "epsilon"};
+    std::vector<std::string> k;
+    for (const auto& b : path_cost_bindings()) k.push_back(b.key());
     std::apply([&](const auto&... s) { ((append(k, s.keys())), ...); }, stages_);
     return k;
   }
@@ -171,15 +204,6 @@ private:
     constexpr std::size_t i = internal::index_of<S, Stages...>();
     static_assert(i < sizeof...(Stages), "the stage type must occur exactly once in the pipeline");
     return i;
-  }
-  template <typename S>
-  static bool offer(S& s, const std::string& key, const Parameter_values& v) {
-    for (const std::string& k : S::keys())
-      if (k == key) {
-        s.set(key, v);
-        return true;
-      }
-    return false;
   }
   static void append(std::vector<std::string>& out, const std::vector<std::string>& more) {
     for (const std::string& k : more)

@@ -21,10 +21,8 @@ namespace quadpart {
 
 //! Traces the plain MCG and keeps only its figures. Reads: mesh, θ, cost. Writes:
 //! `reference_mcg`. Not listed in `stages`.
-struct Reference_mcg_stage {
+struct Reference_mcg_stage : No_parameters {
   static constexpr const char* name = "reference_mcg";
-  static std::vector<std::string> keys() { return {}; }
-  void set(const std::string&, const Parameter_values&) {}
   void check() const {}
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record&) const {
@@ -36,38 +34,33 @@ struct Reference_mcg_stage {
 
 //! Eppstein's MCG (2.2.1) as the current graph. Writes: graph, layout, speed (constant);
 //! listed as "tracing".
-struct Eppstein_tracing_stage {
+struct Eppstein_tracing_stage : No_parameters {
   static constexpr const char* name = "tracing";
-  struct Options {
-    Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
-  } options;
-  static std::vector<std::string> keys() { return {}; }
-  void set(const std::string&, const Parameter_values&) {}
+  Tracing_options options;  //!< the tracer's options (2.2.1)
   void check() const {}
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record& record) const {
-    Tracing_options to;
-    to.right_hand_rule = options.right_hand_rule;
     s.speed_control.reset();
-    set_graph(s, trace_motorcycle_graph(*s.mesh, to), record, name);
+    set_graph(s, trace_motorcycle_graph(*s.mesh, options), record, name);
   }
 };
 
 //! The extended motorcycle graph (3.3): constant speed, a particle branches where the
 //! turning angle exceeds T_ψ (key `crease_angle`). Writes: graph, layout; listed as "tracing".
-struct Emg_tracing_stage {
+struct Emg_tracing_stage : Bound_parameters<Emg_tracing_stage, Crease_branching_options> {
   static constexpr const char* name = "tracing";
-  struct Options {
-    double crease_angle = 40.0;  //!< T_ψ, degrees
-  } options;
-  static std::vector<std::string> keys() { return {"crease_angle"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.crease_angle = internal::parameter_real(v, key); }
-  void check() const { (void)Crease_branching(options.crease_angle); }
+  Crease_branching_options options;  //!< T_ψ (3.3)
+  static const Bindings& bindings() {
+    static const Bindings b = {{{"crease_angle", "T_psi, 3.3", "deg", 0, 180,
+                                 "turning angle above which an EMG particle branches", false, true},
+                                &Crease_branching_options::crease_angle}};
+    return b;
+  }
+  void check() const { (void)Crease_branching(options); }
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record& record) const {
     s.speed_control.reset();
-    set_graph(s, trace_motorcycle_graph(*s.mesh, {}, Constant_speed{}, Crease_branching(options.crease_angle)), record,
-              name);
+    set_graph(s, trace_motorcycle_graph(*s.mesh, {}, Constant_speed{}, Crease_branching(options)), record, name);
   }
 };
 
@@ -77,23 +70,29 @@ struct Emg_tracing_stage {
 //! dropped (optimisation/trace_with_feature_curves.h). Reads: θ, feature_curves.
 //! Writes: graph, layout, speed_control, feature_curves (the kept ones),
 //! feature_curves_dropped; listed as "tracing".
-struct Speed_control_tracing_stage {
+struct Speed_control_tracing_stage;
+//! The options of `Speed_control_tracing_stage`: those of its three algorithms.
+struct Speed_control_tracing_options {
+  Speed_control_options speed;             //!< γ (4.2.2.1)
+  Tracing_options tracing;                 //!< the tracer's (its fixed paths: the feature curves)
+  Feature_curve_tracing_options fallback;  //!< which curves are dropped when the layout fails
+};
+
+struct Speed_control_tracing_stage : Bound_parameters<Speed_control_tracing_stage, Speed_control_tracing_options> {
   static constexpr const char* name = "tracing";
-  struct Options {
-    double gamma = 0.01;  //!< γ (4.2.2.1)
-    Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
-    Feature_curve_tracing_options fallback;  //!< which curves are dropped when the layout fails
-  } options;
-  static std::vector<std::string> keys() { return {"gamma"}; }
-  void set(const std::string& key, const Parameter_values& v) { options.gamma = internal::parameter_real(v, key); }
-  void check() const { (void)Speed_control({}, options.gamma); }
+  Speed_control_tracing_options options;
+  static const Bindings& bindings() {
+    static const Bindings b = {{{"gamma", "gamma, 4.2.2.1", "-", 1.0 / double(Speed_control::unit), 1,
+                                 "lowest particle speed of speed control"},
+                                &Speed_control_tracing_options::speed, &Speed_control_options::gamma}};
+    return b;
+  }
+  void check() const { (void)Speed_control({}, options.speed); }
   bool applies(const Pipeline_state&) const { return true; }
   void run(Pipeline_state& s, Stage_record& record) const {
-    s.speed_control.emplace(s.theta, options.gamma);
-    Tracing_options to;
-    to.right_hand_rule = options.right_hand_rule;
-    Feature_curve_tracing ft =
-        trace_with_feature_curves(*s.mesh, std::move(s.feature_curves), to, *s.speed_control, options.fallback);
+    s.speed_control.emplace(s.theta, options.speed);
+    Feature_curve_tracing ft = trace_with_feature_curves(*s.mesh, std::move(s.feature_curves), options.tracing,
+                                                         *s.speed_control, options.fallback);
     s.feature_curves = std::move(ft.curves);
     s.feature_curves_dropped = ft.num_dropped();
     set_graph(s, std::move(ft.graph), record, name);

@@ -26,10 +26,16 @@ struct No_crease_branching {
 //! angle between two consecutive edges of its path exceeds T_ψ, and branches into the
 //! left and right paths. The turning angle is 0° for a straight continuation
 //! (reference/doc/thesis_readings.md, "3.3 EMG"); a zero-length edge never branches.
+//! Options of `Crease_branching` (key `crease_angle`).
+struct Crease_branching_options {
+  double crease_angle = 40.0;  //!< T_ψ in degrees, in [0, 180)
+};
+
 class Crease_branching {
 public:
-  //! \param crease_angle T_ψ in degrees, in [0, 180); default 40 (the parameter table (doc/manual.md))
-  explicit Crease_branching(double crease_angle = 40.0) : angle_deg_(crease_angle) {
+  explicit Crease_branching(const Crease_branching_options& options = {}) : Crease_branching(options.crease_angle) {}
+  //! \param crease_angle T_ψ in degrees, in [0, 180)
+  explicit Crease_branching(double crease_angle) : angle_deg_(crease_angle) {
     if (!(crease_angle >= 0.0 && crease_angle < 180.0))
       throw Invalid_parameter("crease_angle must lie in [0, 180) degrees, got " + std::to_string(crease_angle));
     cos_limit_ = std::cos(crease_angle * M_PI / 180.0);

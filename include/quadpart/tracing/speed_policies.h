@@ -37,13 +37,21 @@ struct Constant_speed {
 //! whenever their real times differ by more than (n1 + n2)·2^-21; closer ones may be
 //! decided as a tie. With γ ≥ 2^-20 every duration fits, and paths of 10^8 edges stay
 //! below 2^63.
+//! Options of `Speed_control` (key `gamma`).
+struct Speed_control_options {
+  double gamma = 0.01;  //!< γ of thesis 4.2.2.1, in [2^-20, 1]
+};
+
 class Speed_control {
 public:
   static constexpr std::int64_t unit = std::int64_t(1) << 20;
 
   //! \param theta_deg θ(e) in degrees per edge (geometry/dihedral_angles.h)
-  //! \param gamma γ of thesis 4.2.2.1, in (0, 1]; default 0.01 (the parameter table (doc/manual.md))
-  explicit Speed_control(const std::vector<double>& theta_deg, double gamma = 0.01) : gamma_(gamma) {
+  //! \param gamma γ of thesis 4.2.2.1, in [2^-20, 1] (`Speed_control_options`)
+  Speed_control(const std::vector<double>& theta_deg, const Speed_control_options& options)
+      : Speed_control(theta_deg, options.gamma) {}
+  explicit Speed_control(const std::vector<double>& theta_deg) : Speed_control(theta_deg, Speed_control_options()) {}
+  Speed_control(const std::vector<double>& theta_deg, double gamma) : gamma_(gamma) {
     if (!(gamma > 0.0 && gamma <= 1.0) || gamma < 1.0 / double(unit))
       throw Invalid_parameter("gamma must lie in [2^-20, 1], got " + std::to_string(gamma));
     duration_.resize(theta_deg.size());

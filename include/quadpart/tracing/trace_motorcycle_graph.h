@@ -64,9 +64,9 @@ template <typename FaceGraph>
 struct Motorcycle_tracing_options {
   using halfedge_descriptor = typename boost::graph_traits<FaceGraph>::halfedge_descriptor;
   Tracing_speed speed = Tracing_speed::constant; //!< constant: MCG; speed_control: SC
-  double gamma = 0.01;                           //!< γ of SC (4.2.2.1)
+  double gamma = Speed_control_options().gamma;  //!< γ of SC (4.2.2.1)
   bool crease_branching = false;                 //!< EMG (3.3)
-  double crease_angle = 40.0;                    //!< T_ψ of EMG, degrees
+  double crease_angle = Crease_branching_options().crease_angle;  //!< T_ψ of EMG, degrees
   Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
   //! Extra seeds: halfedges leaving regular vertices (the seed <origin, edge>).
   std::vector<halfedge_descriptor> extra_seeds;

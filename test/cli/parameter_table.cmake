@@ -1,0 +1,36 @@
+# The manual's parameter table (doc/manual.md, between the "parameter table" marker
+# comments) is what `quadpart parameters --markdown` prints from the library's bindings.
+#   check:      cmake -DQP=build/bin/quadpart -P test/cli/parameter_table.cmake
+#   regenerate: cmake -DQP=build/bin/quadpart -DUPDATE=ON -P test/cli/parameter_table.cmake
+if(NOT DEFINED MANUAL)
+  get_filename_component(MANUAL ${CMAKE_CURRENT_LIST_DIR}/../../doc/manual.md ABSOLUTE)
+endif()
+execute_process(COMMAND ${QP} parameters --markdown RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR table STREQUAL "")
+  message(FATAL_ERROR "quadpart parameters --markdown: exit ${rc}\n${err}")
+endif()
+file(READ ${MANUAL} text)
+set(begin_re "<!-- parameter table: begin[^>]*-->\n")
+set(end_marker "<!-- parameter table: end -->")
+string(REGEX MATCH "${begin_re}" begin "${text}")
+string(FIND "${text}" "${begin}" b)
+string(FIND "${text}" "${end_marker}" e)
+if(begin STREQUAL "" OR b EQUAL -1 OR e EQUAL -1 OR e LESS b)
+  message(FATAL_ERROR "${MANUAL}: no parameter table markers")
+endif()
+string(LENGTH "${begin}" lb)
+math(EXPR start "${b} + ${lb}")
+math(EXPR length "${e} - ${start}")
+string(SUBSTRING "${text}" ${start} ${length} current)
+if(current STREQUAL table)
+  message(STATUS "the manual's parameter table is up to date")
+elseif(UPDATE)
+  string(SUBSTRING "${text}" 0 ${start} head)
+  string(SUBSTRING "${text}" ${e} -1 tail)
+  file(WRITE ${MANUAL} "${head}${table}${tail}")
+  message(STATUS "regenerated the parameter table of ${MANUAL}")
+else()
+  message(FATAL_ERROR "the parameter table of ${MANUAL} differs from `quadpart parameters --markdown`; regenerate it:\n"
+                      "  cmake -DQP=build/bin/quadpart -DUPDATE=ON -P test/cli/parameter_table.cmake\n"
+                      "manual:\n${current}\ngenerated:\n${table}")
+endif()
