@@ -12,13 +12,16 @@ find_package(nlohmann_json 3 REQUIRED)  # the command-line tool's report helpers
 
 set(QUADPART_FUZZ_TARGETS read_mesh pipelines feature_edges parameters)
 set(QUADPART_FUZZ_SANITIZERS -fsanitize=fuzzer,address,undefined)
+# -O1 for fuzzing campaigns; .ci/fuzz, which only replays and fuzzes 20 s, builds at -O0
+# (a third of the compile time).
+set(QUADPART_FUZZ_OPTIMISATION "-O1" CACHE STRING "Optimisation flag of the fuzz targets")
 foreach(target IN LISTS QUADPART_FUZZ_TARGETS)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE quadpart::quadpart)
-  # -O1 and line tables whatever the build type: sanitizer reports with lines, fast enough
-  # to fuzz, and cheap to compile (full debug information of CGAL doubles the build).
+  # Line tables whatever the build type: sanitizer reports with lines, at a fraction of
+  # the compile time of full debug information.
   target_compile_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined
-                         -fno-omit-frame-pointer -O1 -gline-tables-only)
+                         -fno-omit-frame-pointer ${QUADPART_FUZZ_OPTIMISATION} -gline-tables-only)
   target_link_options(fuzz_${target} PRIVATE ${QUADPART_FUZZ_SANITIZERS})
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
