@@ -39,6 +39,11 @@ if(QUADPART_TEST_OPTIMISATION)
     target_compile_options(${example} PRIVATE ${QUADPART_TEST_OPTIMISATION})
   endforeach()
 endif()
+# The library examples are built with the tests (`all`), which run them; without the tests
+# (no test packages, or the sanitizer and fuzz build of .ci/fuzz) only on request.
+if(NOT QUADPART_TESTS_READY)
+  set_target_properties(${QUADPART_EXAMPLES} example_base_complex PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 # One precompiled header for all example programs (QUADPART_FAST_BUILD; same flags).
 if(QUADPART_FAST_BUILD)
   target_precompile_headers(example_base_complex PRIVATE ${PROJECT_SOURCE_DIR}/cmake/precompiled.h)

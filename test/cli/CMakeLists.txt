@@ -63,8 +63,11 @@ add_test(NAME cli_partition_pf_bad_features COMMAND ${CMAKE_COMMAND} -DQP=${QP} 
   -DEXPECT_TEXT=line\ 2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
 # Quad-dominant input (refine=linear / catmull_clark) with every pipeline; triangle meshes refused.
-add_test(NAME cli_partition_refine COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/refine
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/refine.cmake)
+# One test per refinement, so that CTest runs them side by side.
+foreach(mode linear catmull_clark)
+  add_test(NAME cli_partition_refine_${mode} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/refine_${mode}
+    -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/refine.cmake)
+endforeach()
 # Collections: several meshes, --jobs, summaries, a bad file among them.
 add_test(NAME cli_partition_collection COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/collection
   -P ${CMAKE_CURRENT_SOURCE_DIR}/collection.cmake)

@@ -33,7 +33,7 @@ if(NOT rc EQUAL 2 OR pos EQUAL -1)
   message(FATAL_ERROR "without refine: exit ${rc}, expected 2 naming refine=linear\n${err}")
 endif()
 
-foreach(mode linear catmull_clark)
+foreach(mode ${MODE})  # MODE: linear or catmull_clark (one CTest test each)
   foreach(pipeline mcg emg sc pf enum bimonotone)
     set(dir ${OUT}/${mode}_${pipeline})
     execute_process(COMMAND ${QP} partition ${mesh} --pipeline ${pipeline} --set refine=${mode} --out ${dir}
