@@ -14,7 +14,7 @@
 #include <quadpart/geometry/face_normals.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <cstdio>

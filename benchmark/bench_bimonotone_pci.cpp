@@ -7,7 +7,7 @@
 #include "bench_arguments.h"
 #include <quadpart/bimonotone/improve_partition_configuration.h>
 #include <quadpart/io/read_polygon_soup.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 
 #include "bench_common.h"

@@ -6,7 +6,7 @@
 //   bench_cut_and_merge [--chi X] [MESH...]      (default: chi 20 and 40 on the CAD meshes, neptune at 20)
 #include "bench_arguments.h"
 #include <quadpart/io/read_polygon_soup.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>
 

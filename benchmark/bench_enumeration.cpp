@@ -6,8 +6,8 @@
 //   bench_enumeration [--threads N]
 #include "bench_arguments.h"
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <cstdio>
 #include <cstring>

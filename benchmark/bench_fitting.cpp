@@ -13,10 +13,10 @@
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
-#include <quadpart/tracing/trace_motorcycle_graph.h>
 #include <quadpart/fitting/interpolate_patch.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <algorithm>
 #include <chrono>

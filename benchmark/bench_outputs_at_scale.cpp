@@ -16,8 +16,8 @@
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_polygon_soup.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

@@ -8,8 +8,8 @@
 #include "bench_common.h"
 
 #include <quadpart/io/read_polygon_soup.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_path_flipping.h>
 
 #include <cstdio>

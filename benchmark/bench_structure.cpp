@@ -7,8 +7,8 @@
 #include "bench_common.h"
 
 #include <quadpart/io/read_polygon_soup.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/structure/base_complex.h>
 
 #include <algorithm>

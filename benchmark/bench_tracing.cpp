@@ -11,8 +11,8 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <algorithm>

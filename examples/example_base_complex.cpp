@@ -4,7 +4,7 @@
 //   example_base_complex [MESH]   (default: a generated 6x6-subdivided box)
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 #include <quadpart/structure/base_complex.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -2,8 +2,8 @@
 // order none of its pipelines uses: feature curves and speed control, then flat-path
 // removal *before* path flipping, then least-squares fitting; plus a stage of our own.
 //   example_custom_pipeline
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/pipeline/fitting_stages.h>
 #include <quadpart/pipeline/path_flipping_stages.h>
 #include <quadpart/pipeline/pipeline.h>

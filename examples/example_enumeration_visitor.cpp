@@ -2,8 +2,8 @@
 // reports progress during motorcycle-graph enumeration (thesis 4.3.1) and stops it
 // early; the best graph seen so far is kept.   example_enumeration_visitor
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <cstdint>
 #include <iostream>

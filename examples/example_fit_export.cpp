@@ -3,8 +3,8 @@
 // writes trimmed least-squares surfaces.   example_fit_export [OUT_DIR]   (default: .)
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/pipeline/fitting_stages.h>

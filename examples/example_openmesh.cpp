@@ -5,7 +5,7 @@
 
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/face_graph_soup.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>

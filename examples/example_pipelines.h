@@ -3,8 +3,8 @@
 #ifndef QUADPART_EXAMPLES_EXAMPLE_PIPELINES_H
 #define QUADPART_EXAMPLES_EXAMPLE_PIPELINES_H
 
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>

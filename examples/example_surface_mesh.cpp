@@ -4,7 +4,7 @@
 
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/face_graph_soup.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

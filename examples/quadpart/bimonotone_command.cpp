@@ -16,7 +16,7 @@
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_step.h>
 #include <quadpart/layout/path_cost.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/partition_bimonotone.h>
 

@@ -3,10 +3,10 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/io/internal/atomic_file.h>
-#include <quadpart/layout/patch_layout.h>
 #include <quadpart/io/write_polygon_soup.h>
+#include <quadpart/layout/patch_layout.h>
+#include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_dominant_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
 
 #include <cerrno>
 #include <cstring>

@@ -5,6 +5,7 @@
 #include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_polygon_soup.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <chrono>
 #include <cstdlib>

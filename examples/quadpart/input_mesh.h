@@ -3,7 +3,7 @@
 #ifndef QUADPART_CLI_INPUT_MESH_H
 #define QUADPART_CLI_INPUT_MESH_H
 
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/refine_polygon_soup.h>
 #include <quadpart/parameter_table.h>

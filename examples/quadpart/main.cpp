@@ -15,7 +15,8 @@
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/structure/base_complex.h>
 

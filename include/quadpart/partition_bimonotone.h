@@ -30,6 +30,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/patch_layout.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/pipeline/bimonotone_stages.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>

@@ -19,6 +19,7 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>

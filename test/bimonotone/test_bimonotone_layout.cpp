@@ -1,8 +1,8 @@
 // The bi-monotone check and the layout builder (thesis 3.1 "bi-monotone", 3.6.3 "Mesh
 // regularity"): hand-made face sets on open grids and on generated voxel/box meshes.
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

@@ -9,8 +9,8 @@
 #include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/geometry/face_normals.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,8 +1,8 @@
 // The bi-monotone pipeline (thesis ch. 3): a displaced diagonal ridge end to end, every
 // real mesh, the three mesh types.
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 
 #include "common/mesh_types.h"

@@ -5,8 +5,8 @@
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
 #include <quadpart/bimonotone/quadrivial_region_growing.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

@@ -6,8 +6,8 @@
 // CAD meshes the count does not rise with P_β.
 #include <quadpart/bimonotone/improve_partition_configuration.h>
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 
 #include "common/mesh_types.h"

@@ -5,8 +5,8 @@
 #include <quadpart/bimonotone/quadrivial_region_growing.h>
 #include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

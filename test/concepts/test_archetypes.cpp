@@ -6,8 +6,8 @@
 // same result, one that differs must change it).
 #include <quadpart/bimonotone/bimonotone_region_traits.h>
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

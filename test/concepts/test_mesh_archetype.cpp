@@ -5,7 +5,8 @@
 // same calls on a CGAL::Surface_mesh holding the same generated mesh.
 #include <quadpart/mesh/check_quad_mesh.h>
 #include <quadpart/mesh/face_graph_soup.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

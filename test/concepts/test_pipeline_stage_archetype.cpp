@@ -1,8 +1,8 @@
 // Archetype test of PipelineStage (doc/concepts/PipelineStage.md): a stage with exactly
 // the documented expressions, no default constructor and no assignment, runs inside a
 // Pipeline between shipped stages.
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/pipeline/path_flipping_stages.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/pipeline/tracing_stages.h>

@@ -5,8 +5,8 @@
 #include <quadpart/cut/merge_motorcycle_graphs.h>
 #include <quadpart/cut/sub_mesh_base_complex.h>
 #include <quadpart/enumeration/feature_curve_particles.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>
 

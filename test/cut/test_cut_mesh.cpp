@@ -3,8 +3,8 @@
 // energy, and its optimality by brute force on tiny meshes; sub-mesh extraction.
 #include <quadpart/cut/cut_mesh.h>
 #include <quadpart/cut/sub_mesh.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include "common/mesh_types.h"
 

@@ -1,8 +1,8 @@
 // Recursive mesh cut until U = Σ log2 c_i < χ (thesis 4.3.2, "Number of Cuts"):
 // coverage, connectivity, U < χ, and the n_j table on the real meshes.
 #include <quadpart/cut/cut_mesh_recursively.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include "common/mesh_types.h"
 

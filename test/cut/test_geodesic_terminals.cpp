@@ -2,8 +2,8 @@
 // (thesis 4.3.2, "Selection of Terminals"; ERRATA: group centre).
 #include <quadpart/cut/geodesic_distances.h>
 #include <quadpart/cut/select_terminals.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

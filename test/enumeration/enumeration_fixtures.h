@@ -5,7 +5,7 @@
 #define QUADPART_TEST_ENUMERATION_FIXTURES_H
 
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/polygon_soup.h>
 
 #include <map>

@@ -4,7 +4,8 @@
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include "enumeration/enumeration_fixtures.h"

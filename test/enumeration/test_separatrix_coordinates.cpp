@@ -2,7 +2,8 @@
 // coordinates ... count junctions").
 #include <quadpart/enumeration/separatrix_coordinates.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include "enumeration/enumeration_fixtures.h"
 

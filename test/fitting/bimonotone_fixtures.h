@@ -7,8 +7,8 @@
 
 #include <quadpart/bimonotone/bimonotone_layout.h>
 #include <quadpart/fitting/bspline_surface.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <algorithm>
 #include <functional>

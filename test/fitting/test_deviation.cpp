@@ -5,8 +5,8 @@
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/io/write_deviation_ply.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

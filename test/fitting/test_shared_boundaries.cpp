@@ -6,8 +6,8 @@
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/fitting/shared_sides.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <boost/test/unit_test.hpp>

@@ -6,8 +6,8 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/io/read_feature_edges.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/partition_path_flipping.h>
 

@@ -18,7 +18,7 @@
 #include <quadpart/io/write_step.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>

@@ -8,6 +8,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

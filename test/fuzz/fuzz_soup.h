@@ -7,7 +7,7 @@
 
 #include "fuzz_common.h"
 
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/polygon_soup.h>
 
 #include <algorithm>

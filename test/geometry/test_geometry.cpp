@@ -5,7 +5,8 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/geometry/face_normals.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

@@ -1,5 +1,5 @@
 // Coordinates whose squares overflow or underflow are valid input (DESIGN.md): the
-// geometry is computed on points scaled by a power of two (internal/safe_scale.h), so a
+// geometry is computed on points scaled by a power of two (mesh/safe_scale.h), so a
 // mesh scaled by 2^±1000 gives the same normals, angles, patches and (scaled) surfaces as
 // the mesh itself, bit for bit, and one quad near 1e308 never raises a signal (issue 15).
 #include <quadpart/cut/geodesic_distances.h>
@@ -10,7 +10,8 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>

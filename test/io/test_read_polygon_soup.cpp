@@ -6,7 +6,8 @@
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_polygon_soup.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <boost/test/unit_test.hpp>
 

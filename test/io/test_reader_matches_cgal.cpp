@@ -3,7 +3,7 @@
 #include "common/mesh_types.h"
 
 #include <quadpart/io/read_polygon_soup.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>

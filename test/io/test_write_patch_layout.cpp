@@ -7,8 +7,8 @@
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/layout/colour_patches.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/structure/base_complex.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

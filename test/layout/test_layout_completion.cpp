@@ -3,8 +3,8 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/complete_layout.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
-#include <quadpart/mesh/make_topology_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>

@@ -1,7 +1,7 @@
 // Patch layout (thesis 3.3, 4.1): structured a x b disks, checked independently.
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include "common/mesh_types.h"

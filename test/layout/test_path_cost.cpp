@@ -1,8 +1,8 @@
 // Path cost F(W) = -C(W) + alpha D(W) and G_W (thesis 4.1).
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/path_cost.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include "common/mesh_types.h"

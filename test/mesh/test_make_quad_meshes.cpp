@@ -1,8 +1,9 @@
-// The procedural test data (mesh/make_quad_meshes.h): exact counts and valence
+// The procedural test data (mesh/generators.h): exact counts and valence
 // histograms from check_quad_mesh, outward orientation, and the same report on every
 // mesh type.
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include "common/mesh_types.h"
 
@@ -86,7 +87,7 @@ void require_clean(const Quad_mesh_report& r) {
 }
 
 //! One voxel shape at one Catmull-Clark level, with its counts worked out by hand
-//! (see the doc comments in make_quad_meshes.h) and confirmed by check_quad_mesh.
+//! (see the doc comments in generators.h) and confirmed by check_quad_mesh.
 struct Voxel_case {
   std::string name;
   std::function<Polygon_soup(int)> make;

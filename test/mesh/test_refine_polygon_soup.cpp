@@ -5,8 +5,9 @@
 // box; triangle meshes and non-manifold edges are refused naming the problem.
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_dominant_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/refine_polygon_soup.h>
 
 #include <boost/test/unit_test.hpp>

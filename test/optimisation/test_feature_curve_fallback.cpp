@@ -1,7 +1,7 @@
 // Tracing with feature curves and the fallback that drops curves whose integration gives
 // an invalid layout (optimisation/trace_with_feature_curves.h; thesis 4.2.2.3, 4.2.3).
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/optimisation/trace_with_feature_curves.h>
 #include <quadpart/partition_path_flipping.h>
 

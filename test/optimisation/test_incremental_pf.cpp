@@ -4,8 +4,8 @@
 // against a graph rebuilt from its paths, the PF result cache against fresh
 // evaluations, and the incremental searches against the full ones (same graph, same
 // G_W, bit for bit) on every real mesh and on generated ones.
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/optimisation/internal/local_layout_check.h>
 #include <quadpart/partition_path_flipping.h>
 

@@ -1,7 +1,7 @@
 // Path flipping pipeline (thesis 4.2; issue 4): feature curves, PF operations and
 // searches, flat-path removal, the pf pipeline.
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_path_flipping.h>
 
 #include "common/mesh_types.h"

@@ -3,8 +3,8 @@
 // `progress` member, in order, with the figures the results report; a fallback's
 // progress reaches the enclosing visitor; listening changes no result.
 #include <quadpart/fitting/fit_bspline_patches.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/progress.h>

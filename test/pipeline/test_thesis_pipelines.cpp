@@ -7,8 +7,8 @@
 #include "common/fingerprint.h"
 #include "common/mesh_types.h"
 
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_cut_and_merge.h>
 #include <quadpart/partition_path_flipping.h>

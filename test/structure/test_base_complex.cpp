@@ -1,7 +1,8 @@
 // Base complex (thesis 4.3.1): separatrices, opposites, ordinary junctions, patches.
 #include "common/mesh_types.h"
 
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/structure/base_complex.h>
 
 #include <boost/test/unit_test.hpp>

@@ -1,6 +1,6 @@
 // Motorcycle tracing (thesis 2.2.1, 3.3, 4.2.2.1; DESIGN.md "Motorcycle rules").
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include "common/mesh_types.h"

@@ -89,7 +89,7 @@ inline Cut_data_term compute_cut_data_term(const Quad_mesh& m, const Cut_termina
   const Quad_topology& t = m.topology;
   const index_t nv = t.num_vertices();
   // Only the ratio of ds and dt matters: lengths in a unit whose squares stay finite.
-  const std::vector<double> length = internal::scaled_edge_lengths(m, internal::safe_scale(m.points));
+  const std::vector<double> length = internal::scaled_edge_lengths(m, safe_scale(m.points));
   const std::vector<double> ds = compute_geodesic_distances(m, length, {terms.source});
   const std::vector<double> dt = compute_geodesic_distances(m, length, {terms.sink});
   std::vector<signed char> group(nv, -1);

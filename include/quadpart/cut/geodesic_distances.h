@@ -20,8 +20,8 @@
 #define QUADPART_CUT_GEODESIC_DISTANCES_H
 
 #include <quadpart/exceptions.h>
-#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/quad_topology.h>
+#include <quadpart/mesh/safe_scale.h>
 
 #include <cmath>
 #include <functional>
@@ -50,7 +50,7 @@ inline std::vector<double> scaled_edge_lengths(const Quad_mesh& m, double scale)
   return length;
 }
 
-//! Edge lengths in the mesh's safe unit (internal/safe_scale.h): lengths whose squares
+//! Edge lengths in the mesh's safe unit (mesh/safe_scale.h): lengths whose squares
 //! neither overflow nor underflow. The mesh cut only compares distances and takes their
 //! ratios, which a power-of-two unit leaves unchanged; returns the unit in `scale`.
 inline std::vector<double> edge_lengths_in_safe_unit(const Quad_mesh& m, double& scale) {
@@ -62,7 +62,7 @@ inline std::vector<double> edge_lengths_in_safe_unit(const Quad_mesh& m, double&
 //! Per edge of `m`, the Euclidean length of the edge (#E entries); infinite when it
 //! exceeds the largest double (coordinates of opposite signs near 1e308).
 inline std::vector<double> compute_edge_lengths(const Quad_mesh& m) {
-  const double s = internal::safe_scale(m.points);
+  const double s = safe_scale(m.points);
   std::vector<double> length = internal::scaled_edge_lengths(m, s);
   if (s != 1)
     for (double& l : length) l /= s;

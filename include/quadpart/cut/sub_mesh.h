@@ -14,7 +14,7 @@
 #ifndef QUADPART_CUT_SUB_MESH_H
 #define QUADPART_CUT_SUB_MESH_H
 
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_topology.h>
 

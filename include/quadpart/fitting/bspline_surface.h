@@ -17,7 +17,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/internal/cubic_basis.h>
-#include <quadpart/internal/vec3.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <string>
 #include <utility>

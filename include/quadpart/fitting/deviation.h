@@ -186,7 +186,7 @@ inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vect
         throw Invalid_parameter("compute_deviation: surface " + std::to_string(p) + " has a non-finite control point");
   // Huge or tiny coordinates: distances on the mesh scaled by a power of two, scaled back.
   // Distances to triangles raise coordinates to the fourth power: the limit is 2^64.
-  const double scale = internal::safe_scale(mesh.points, 64);
+  const double scale = safe_scale(mesh.points, 64);
   if (scale != 1) {
     Deviation_report r = compute_deviation(internal::scaled_mesh(mesh, scale), grids,
                                            internal::scaled_surfaces(surfaces, scale), options);

@@ -42,7 +42,7 @@
 #include <quadpart/fitting/closest_point.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/trim_curve.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -298,7 +298,7 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
                         " entries for " + std::to_string(t.num_faces()) + " faces");
 
   // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
-  const double scale = internal::safe_scale(mesh.points, 64);  // 64: distances to triangles (deviation.h)
+  const double scale = safe_scale(mesh.points, 64);  // 64: distances to triangles (deviation.h)
   if (scale != 1) {
     Partition_surfaces r = fit_bimonotone_partitions(internal::scaled_mesh(mesh, scale), layout, options);
     internal::unscale_surfaces(r.surfaces, scale, "fit_bimonotone_partitions");

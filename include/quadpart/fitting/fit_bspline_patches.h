@@ -7,13 +7,13 @@
 #define QUADPART_FITTING_FIT_BSPLINE_PATCHES_H
 
 #include <quadpart/exceptions.h>
-#include <quadpart/progress.h>
 #include <quadpart/fitting/approximate_patch.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/fitting/shared_sides.h>
 #include <quadpart/layout/patch_layout.h>
+#include <quadpart/progress.h>
 
 #include <algorithm>
 #include <string>
@@ -75,7 +75,7 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
   for (const auto& f : ao.fixed_boundary)
     if (f) throw Invalid_parameter("fit_bspline_patches: approximation.fixed_boundary is per patch and cannot be set for a layout");
   // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
-  const double scale = internal::safe_scale(m.points);
+  const double scale = safe_scale(m.points);
   if (scale != 1) {
     Patch_surfaces r = fit_bspline_patches(internal::scaled_mesh(m, scale), layout, options);
     internal::unscale_surfaces(r.surfaces, scale, "fit_bspline_patches");

@@ -43,7 +43,7 @@ inline Patch_continuity measure_patch_continuity(const Quad_mesh& m, const Patch
   if (grids.size() != layout.patches.size() || surfaces.size() != grids.size())
     throw Invalid_parameter("measure_patch_continuity: one grid and one surface per patch are needed");
   // Huge or tiny coordinates: gaps on the mesh scaled by a power of two, scaled back.
-  const double scale = internal::safe_scale(m.points);
+  const double scale = safe_scale(m.points);
   if (scale != 1) {
     Patch_continuity c = measure_patch_continuity(internal::scaled_mesh(m, scale), layout, grids,
                                                   internal::scaled_surfaces(surfaces, scale));

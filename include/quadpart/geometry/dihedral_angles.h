@@ -6,6 +6,7 @@
 #define QUADPART_GEOMETRY_DIHEDRAL_ANGLES_H
 
 #include <quadpart/geometry/face_normals.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <algorithm>
 #include <cmath>

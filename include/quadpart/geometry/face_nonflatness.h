@@ -7,6 +7,7 @@
 #define QUADPART_GEOMETRY_FACE_NONFLATNESS_H
 
 #include <quadpart/geometry/face_normals.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <algorithm>
 #include <vector>

@@ -3,9 +3,9 @@
 #ifndef QUADPART_GEOMETRY_FACE_NORMALS_H
 #define QUADPART_GEOMETRY_FACE_NORMALS_H
 
-#include <quadpart/internal/safe_scale.h>
-#include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/internal/analyse_soup.h>
+#include <quadpart/mesh/is_degenerate_quad.h>
+#include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/safe_scale.h>
 #include <quadpart/parameters.h>
 
 #include <vector>
@@ -29,11 +29,11 @@ inline std::vector<Vec3> face_normals(const Quad_mesh& m, Face_normal_mode mode 
   std::vector<Vec3> n(t.num_faces());
   for (index_t f = 0; f < t.num_faces(); ++f) {
     // A normal has no unit: huge or tiny quads are scaled by a power of two first
-    // (internal/safe_scale.h; a no-op for ordinary coordinates).
+    // (mesh/safe_scale.h; a no-op for ordinary coordinates).
     Vec3 p0 = m.point(t.face_vertex(f, 0)), p1 = m.point(t.face_vertex(f, 1)), p2 = m.point(t.face_vertex(f, 2)),
          p3 = m.point(t.face_vertex(f, 3));
-    if (internal::is_degenerate_quad(p0, p1, p2, p3)) continue;
-    const double s = internal::safe_scale({p0, p1, p2, p3});
+    if (is_degenerate_quad(p0, p1, p2, p3)) continue;
+    const double s = safe_scale({p0, p1, p2, p3});
     if (s != 1) p0 *= s, p1 *= s, p2 *= s, p3 *= s;
     Vec3 v;
     if (mode == Face_normal_mode::diagonals) {

@@ -17,7 +17,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/layout/internal/develop_patch.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 
 #include <array>

@@ -5,8 +5,8 @@
 #ifndef QUADPART_MESH_POLYGON_SOUP_H
 #define QUADPART_MESH_POLYGON_SOUP_H
 
-#include <quadpart/internal/vec3.h>
 #include <quadpart/mesh/quad_topology.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <vector>
 

@@ -16,7 +16,7 @@
 #ifndef QUADPART_MESH_QUAD_TOPOLOGY_H
 #define QUADPART_MESH_QUAD_TOPOLOGY_H
 
-#include <quadpart/internal/vec3.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <array>
 #include <cstdint>

@@ -36,6 +36,7 @@
 #define QUADPART_MESH_REFINE_POLYGON_SOUP_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/polygon_soup.h>
 
 #include <cstdint>

@@ -21,6 +21,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/progress.h>

@@ -19,7 +19,7 @@
 #include <quadpart/layout/complete_layout.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/progress.h>
 #include <quadpart/tracing/motorcycle_graph.h>

@@ -18,7 +18,7 @@
 #ifndef QUADPART_STRUCTURE_BASE_COMPLEX_H
 #define QUADPART_STRUCTURE_BASE_COMPLEX_H
 
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/quad_topology.h>
 #include <quadpart/parameters.h>
 

@@ -9,8 +9,8 @@
 #define QUADPART_TRACING_CREASE_BRANCHING_H
 
 #include <quadpart/exceptions.h>
-#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/quad_topology.h>
+#include <quadpart/mesh/safe_scale.h>
 
 #include <cmath>
 #include <string>
@@ -41,7 +41,7 @@ public:
     // The turning angle has no unit: huge or tiny edges are scaled by a power of two.
     const Vec3 &p = m.point(t.origin(h_in)), &q = m.point(t.target(h_in)), &r = m.point(t.origin(h_out)),
                &u = m.point(t.target(h_out));
-    const double s = internal::safe_scale({p, q, r, u});
+    const double s = safe_scale({p, q, r, u});
     Vec3 a = q * s - p * s;
     Vec3 b = u * s - r * s;
     double la = norm(a), lb = norm(b);

@@ -31,7 +31,7 @@
 #define QUADPART_TRACING_TRACE_MOTORCYCLE_GRAPH_H
 
 #include <quadpart/geometry/dihedral_angles.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/crease_branching.h>
 #include <quadpart/tracing/internal/motorcycle_tracer.h>
 #include <quadpart/tracing/motorcycle_graph.h>

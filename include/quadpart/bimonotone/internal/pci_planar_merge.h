@@ -13,8 +13,8 @@
 #include <quadpart/bimonotone/internal/pci_partitions.h>
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
 #include <quadpart/bimonotone/partition_configuration_options.h>
-#include <quadpart/internal/vec3.h>
 #include <quadpart/mesh/quad_topology.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <algorithm>
 #include <set>

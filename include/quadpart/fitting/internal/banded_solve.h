@@ -8,7 +8,7 @@
 #define QUADPART_FITTING_INTERNAL_BANDED_SOLVE_H
 
 #include <quadpart/exceptions.h>
-#include <quadpart/internal/vec3.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <algorithm>
 #include <cmath>

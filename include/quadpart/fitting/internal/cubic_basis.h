@@ -5,7 +5,7 @@
 #ifndef QUADPART_FITTING_INTERNAL_CUBIC_BASIS_H
 #define QUADPART_FITTING_INTERNAL_CUBIC_BASIS_H
 
-#include <quadpart/internal/vec3.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,14 +1,14 @@
 //! \file fitting/internal/scaled_geometry.h
 //! Fitting and distances on a mesh whose coordinates are scaled into the safe range of
-//! internal/safe_scale.h (a power of two, exact), with results scaled back to the
+//! mesh/safe_scale.h (a power of two, exact), with results scaled back to the
 //! input's units. Only used when the mesh's coordinates are huge or tiny.
 #ifndef QUADPART_FITTING_INTERNAL_SCALED_GEOMETRY_H
 #define QUADPART_FITTING_INTERNAL_SCALED_GEOMETRY_H
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/bspline_surface.h>
-#include <quadpart/internal/safe_scale.h>
 #include <quadpart/mesh/quad_topology.h>
+#include <quadpart/mesh/safe_scale.h>
 
 #include <cmath>
 #include <string>

@@ -5,7 +5,7 @@
 #ifndef QUADPART_MESH_INTERNAL_ANALYSE_SOUP_H
 #define QUADPART_MESH_INTERNAL_ANALYSE_SOUP_H
 
-#include <quadpart/internal/safe_scale.h>
+#include <quadpart/mesh/is_degenerate_quad.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
 #include <quadpart/mesh/quad_topology.h>
@@ -21,17 +21,6 @@ namespace internal {
 
 inline std::string edge_name(index_t u, index_t v) {
   return "edge (" + std::to_string(u) + ", " + std::to_string(v) + ")";
-}
-
-//! Vector area test: the normal of a face whose diagonals' cross product vanishes
-//! (relative to the diagonals' lengths) is undefined (doc/decisions.md: zero-area faces).
-//! Scale-invariant: huge or tiny quads are tested on points scaled by a power of two.
-inline bool is_degenerate_quad(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3) {
-  const double s = safe_scale({p0, p1, p2, p3});
-  Vec3 d1 = (p2 * s) - (p0 * s), d2 = (p3 * s) - (p1 * s);
-  double l = norm(d1) * norm(d2);
-  if (!(l > 0)) return true;
-  return norm(cross(d1, d2)) <= 1e-12 * l;
 }
 
 //! Validates `soup`; on success and when `topology` is not null, builds it.

@@ -27,7 +27,7 @@
 #define QUADPART_OPTIMISATION_INTERNAL_LOCAL_LAYOUT_CHECK_H
 
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/mesh/check_quad_mesh.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 
 #include <algorithm>
 #include <cstdint>

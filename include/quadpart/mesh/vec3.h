@@ -1,12 +1,16 @@
-//! \file internal/vec3.h
-//! A plain double-precision 3-vector for the index-based core.
-#ifndef QUADPART_INTERNAL_VEC3_H
-#define QUADPART_INTERNAL_VEC3_H
+//! \file mesh/vec3.h
+//! The library's point and vector type: a plain double-precision 3-vector. It is the point
+//! type of `Polygon_soup` and `Quad_mesh` (what files are read into and what every FaceGraph
+//! is converted to) and of every geometric result (normals, B-spline control points).
+//! It lives in the mesh layer, the lowest, so that every layer may use it.
+#ifndef QUADPART_MESH_VEC3_H
+#define QUADPART_MESH_VEC3_H
 
 #include <cmath>
 
 namespace quadpart {
 
+//! A point or a vector (x, y, z).
 struct Vec3 {
   double x = 0, y = 0, z = 0;
   Vec3() = default;
@@ -24,6 +28,7 @@ struct Vec3 {
   friend bool operator!=(const Vec3& a, const Vec3& b) { return !(a == b); }
 };
 
+//! Dot product, cross product, Euclidean norm; whether all three coordinates are finite.
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};

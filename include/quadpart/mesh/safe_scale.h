@@ -1,14 +1,15 @@
-//! \file internal/safe_scale.h
+//! \file mesh/safe_scale.h
 //! Coordinates whose squares overflow (beyond about 1e154) or underflow (below about
 //! 1e-154) are valid input (doc/decisions.md: only NaN and infinity are refused). The geometry
 //! that multiplies coordinates (normals, angles, lengths, fitting, distances) is computed
 //! on points scaled by a power of two, which is exact, and results with a unit are scaled
 //! back. Inside [2^-256, 2^256] nothing is scaled, so ordinary meshes give bit-identical
-//! results.
-#ifndef QUADPART_INTERNAL_SAFE_SCALE_H
-#define QUADPART_INTERNAL_SAFE_SCALE_H
+//! results. Used by every layer that computes on coordinates (mesh validation, geometry,
+//! tracing, cut, fitting).
+#ifndef QUADPART_MESH_SAFE_SCALE_H
+#define QUADPART_MESH_SAFE_SCALE_H
 
-#include <quadpart/internal/vec3.h>
+#include <quadpart/mesh/vec3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,6 @@
 #include <iterator>
 
 namespace quadpart {
-namespace internal {
 
 //! Largest finite |coordinate| of points [first, last).
 template <typename Iterator>
@@ -39,6 +39,7 @@ inline double safe_scale_for(double max_abs, int limit = 256) {
   return std::ldexp(1.0, std::min(-e, 1023));  // 2^1023 at most: the subnormals end near 2^-51
 }
 
+//! The power of two by which `points` (or the listed points) are scaled (`safe_scale_for`).
 template <typename Container>
 double safe_scale(const Container& points, int limit = 256) {
   return safe_scale_for(max_abs_coordinate(std::begin(points), std::end(points)), limit);
@@ -48,7 +49,6 @@ inline double safe_scale(std::initializer_list<Vec3> points) {
   return safe_scale_for(max_abs_coordinate(points.begin(), points.end()));
 }
 
-} // namespace internal
 } // namespace quadpart
 
 #endif
