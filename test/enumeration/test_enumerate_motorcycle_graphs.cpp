@@ -232,7 +232,7 @@ BOOST_AUTO_TEST_CASE(search_order_does_not_change_the_set) {
     Quad_mesh m = make_quad_mesh(small_cases()[k].soup);
     for (Enumeration_rule rule : {Enumeration_rule::b4, Enumeration_rule::b4_prime}) {
       Enumeration_options a = with_rule(rule), b = with_rule(rule);
-      b.order = internal::Search_order::natural;
+      b.order = Search_order::natural;
       std::vector<Vector> va, vb;
       Motorcycle_graph_enumerator(m, a).enumerate(Collect{&va});
       Motorcycle_graph_enumerator(m, b).enumerate(Collect{&vb});

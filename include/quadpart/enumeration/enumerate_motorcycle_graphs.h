@@ -35,6 +35,7 @@
 #include <quadpart/enumeration/internal/bounds_enumerator.h>
 #include <quadpart/enumeration/internal/track_costs.h>
 #include <quadpart/enumeration/motorcycle_graph_validity.h>
+#include <quadpart/enumeration/search_rules.h>
 #include <quadpart/enumeration/separatrix_coordinates.h>
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
@@ -67,7 +68,7 @@ struct Enumeration_options {
   bool branch_and_bound = true;                        //!< `optimum` prunes by a cost lower bound
   Path_cost_parameters cost;                           //!< α and ε of F(W) (alpha, epsilon)
   //! Order in which coordinates are fixed (does not change the results).
-  internal::Search_order order = internal::Search_order::coupled;
+  Search_order order = Search_order::coupled;
   //! Initial lower bounds of the coordinates, one per separatrix (empty: all 0). Used by
   //! cut-and-merge (cut/merge_motorcycle_graphs.h) for free particles entering a
   //! sub-mesh, which may not stop at their start (thesis 4.3.2, PMG).

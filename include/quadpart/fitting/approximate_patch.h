@@ -21,6 +21,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/internal/banded_solve.h>
+#include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/point_grid.h>
 
 #include <array>

@@ -17,6 +17,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/internal/cubic_basis.h>
+#include <quadpart/fitting/knot_form.h>
 #include <quadpart/mesh/vec3.h>
 
 #include <string>

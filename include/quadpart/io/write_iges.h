@@ -9,6 +9,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/bspline_surface.h>
+#include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/trim_curve.h>
 #include <quadpart/io/internal/atomic_file.h>
 

@@ -23,7 +23,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
-#include <quadpart/tracing/internal/motorcycle_tracer.h>
+#include <quadpart/tracing/motorcycle_rules.h>
 
 #include <algorithm>
 #include <cstdint>

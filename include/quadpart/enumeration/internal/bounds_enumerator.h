@@ -18,6 +18,7 @@
 #define QUADPART_ENUMERATION_INTERNAL_BOUNDS_ENUMERATOR_H
 
 #include <quadpart/enumeration/internal/track_costs.h>
+#include <quadpart/enumeration/search_rules.h>
 #include <quadpart/enumeration/separatrix_coordinates.h>
 
 #include <atomic>
@@ -28,15 +29,6 @@
 #include <vector>
 
 namespace quadpart {
-
-//! The dangling-track rule of the enumerator (thesis 4.3.1).
-enum class Enumeration_rule : std::uint8_t {
-  b4,       //!< B4, four branches: every valid coordinate vector exactly once
-  b4_prime  //!< B4′, two branches: no non-penetrated cracks; every motorcycle graph at least once
-};
-
-//! Why a search stopped early.
-enum class Enumeration_stop : std::uint8_t { none, visitor, max_graphs, time_limit };
 
 namespace internal {
 
@@ -305,12 +297,7 @@ private:
   bool stop_ = false;
 };
 
-//! The order in which the search fixes the separatrices: each one followed by its
-//! opposite, then breadth first along the crossings, so that coupled coordinates are
-//! fixed close together and inconsistencies show early. `natural` is 0, 1, …, n − 1
-//! (the thesis' order).
-enum class Search_order : std::uint8_t { coupled, natural };
-
+//! The separatrices in the order `o` (`Search_order`, enumeration/search_rules.h).
 inline std::vector<index_t> search_order(const Separatrix_coordinates& c, Search_order o) {
   const index_t n = c.size();
   std::vector<index_t> order;

@@ -7,16 +7,16 @@
 //! every released particle an extra seed, `extraordinary_seeds = false`): frozen
 //! vertices and extraordinary vertices are traced at time 0, released particles leave
 //! at time 0, and arrivals of one time are decided vertex by vertex by the same rules
-//! (doc/decisions.md, "Motorcycle rules"). test/optimisation checks the equivalence on real
-//! meshes. The work is proportional to the length of the extensions, not to the mesh,
+//! (doc/decisions.md, "Motorcycle rules"; the same code: tracing/motorcycle_rules.h).
+//! test/optimisation checks the equivalence on real meshes. The work is proportional to the length of the extensions, not to the mesh,
 //! which is what makes the greedy search fast (issue 4: "evaluate the cost change of a
 //! PF operation incrementally").
 #ifndef QUADPART_OPTIMISATION_INTERNAL_EXTEND_PARTICLES_H
 #define QUADPART_OPTIMISATION_INTERNAL_EXTEND_PARTICLES_H
 
 #include <quadpart/mesh/quad_topology.h>
-#include <quadpart/tracing/internal/motorcycle_tracer.h>
 #include <quadpart/tracing/motorcycle_graph.h>
+#include <quadpart/tracing/motorcycle_rules.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -89,17 +89,15 @@ std::vector<Extension> extend_particles(const Quad_topology& t, const SpeedPolic
     }
     const index_t q = it->second;
     it->second = null_index;
-    const std::int64_t met = (now + left_at[q] + d) / 2;
-    if (left_at[q] == now) {
+    const Head_on_meeting met = head_on_meeting(now, left_at[q], d);
+    if (met.end == Path_end::head_on_mid_edge) {
       out[p].mid_edge_halfedge = h;
       out[q].mid_edge_halfedge = cur[q];
-      stop(p, Path_end::head_on_mid_edge, q, met);
-      stop(q, Path_end::head_on_mid_edge, p, met);
     } else {
       out[q].halfedges.push_back(cur[q]);
-      stop(p, Path_end::head_on_near_vertex, q, met);
-      stop(q, Path_end::head_on_near_vertex, p, met);
     }
+    stop(p, met.end, q, met.time);
+    stop(q, met.end, p, met.time);
   };
 
   for (index_t p = 0; p < n; ++p) {
@@ -123,48 +121,15 @@ std::vector<Extension> extend_particles(const Quad_topology& t, const SpeedPolic
       if (it != occupant.end() && it->second == p) it->second = null_index;
       out[p].halfedges.push_back(cur[p]);
     }
-    std::sort(batch.begin(), batch.end(), [&](index_t a, index_t b) {
-      const index_t va = t.target(cur[a]), vb = t.target(cur[b]);
-      return va != vb ? va < vb : a < b;
-    });
     departures.clear();
-    for (std::size_t i = 0; i < batch.size();) {
-      const index_t w = t.target(cur[batch[i]]);
-      std::size_t j = i + 1;
-      while (j < batch.size() && t.target(cur[batch[j]]) == w) ++j;
-      const index_t* ps = &batch[i];
-      const std::size_t k = j - i;
-      i = j;
-      if (time_of(w) < now) {
-        const Path_end why = t.is_extraordinary(w) ? Path_end::extraordinary_vertex : Path_end::traced_vertex;
-        for (std::size_t q = 0; q < k; ++q) stop(ps[q], why, null_index, now);
-        continue;
-      }
-      traced_time[w] = now;
-      if (t.is_boundary_vertex(w)) {
-        for (std::size_t q = 0; q < k; ++q) stop(ps[q], Path_end::boundary, null_index, now);
-        continue;
-      }
-      index_t go = null_index;
-      if (k == 1) {
-        go = ps[0];
-      } else if (k == 2) {
-        const index_t a = ps[0], b = ps[1], ha = cur[a], hb = cur[b];
-        if (t.straight(ha) == t.twin(hb)) {
-          stop(a, Path_end::opposite_meeting, b, now);
-          stop(b, Path_end::opposite_meeting, a, now);
-          continue;
-        }
-        const bool b_from_right = t.twin(hb) == t.turn_right(ha);
-        const bool b_wins = (rule == Right_hand_rule::from_right_continues) == b_from_right;
-        go = b_wins ? b : a;
-        stop(b_wins ? a : b, Path_end::right_hand_rule, go, now);
-      } else {
-        for (std::size_t q = 0; q < k; ++q) stop(ps[q], Path_end::multiple_meeting, null_index, now);
-        continue;
-      }
-      departures.emplace_back(go, t.straight(cur[go]));
-    }
+    decide_arrivals(batch, [&](index_t p) { return t.target(cur[p]); }, [&](index_t w, const index_t* ps, std::size_t k) {
+      const bool traced_before = time_of(w) < now;
+      const index_t go = decide_meeting(
+          t, w, ps, k, traced_before, null_index, rule, [&](index_t p) { return cur[p]; },
+          [&](index_t p, Path_end why, index_t blocking) { stop(p, why, blocking, now); });
+      if (!traced_before) traced_time[w] = now;
+      if (go != null_index) departures.emplace_back(go, t.straight(cur[go]));
+    });
     for (auto& d : departures) depart(d.first, d.second, now);
   }
   return out;

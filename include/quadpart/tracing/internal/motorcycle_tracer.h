@@ -10,13 +10,16 @@
 //! the order of the heap or of any container, so the graph does not depend on how
 //! vertices and faces are numbered (only path ids do). This replaces the thesis'
 //! "moved one by one sequentially ... at the initial step, the order is random"
-//! (4.2.2.1), which makes simultaneous arrivals depend on that order.
+//! (4.2.2.1), which makes simultaneous arrivals depend on that order. The meeting rules
+//! themselves are tracing/motorcycle_rules.h (shared with the optimisation layer's
+//! incremental extension).
 #ifndef QUADPART_TRACING_INTERNAL_MOTORCYCLE_TRACER_H
 #define QUADPART_TRACING_INTERNAL_MOTORCYCLE_TRACER_H
 
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
 #include <quadpart/tracing/motorcycle_graph.h>
+#include <quadpart/tracing/motorcycle_rules.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -28,28 +31,6 @@
 #include <vector>
 
 namespace quadpart {
-
-//! The two readings of the right-hand rule at a perpendicular meeting.
-enum class Right_hand_rule : std::uint8_t {
-  //! doc/decisions.md: the particle coming from the right of the other (right with respect to
-  //! the faces' orientation, looking along the other's direction of travel) continues.
-  from_right_continues,
-  //! The other reading: the particle coming from the left continues.
-  from_left_continues
-};
-
-//! Input of the tracer besides the mesh and the policies.
-struct Tracing_options {
-  //! Extra seeds <v, e> (thesis 4.1): each an interior halfedge leaving a regular vertex
-  //! v = origin(h), not along the mesh boundary. The seed vertex is traced from the start.
-  std::vector<index_t> extra_seeds;
-  //! Fixed paths, each a chain of halfedges (target of one = origin of the next): on the
-  //! graph from the start, their vertices traced (thesis 4.2.2.3, feature curves).
-  std::vector<std::vector<index_t>> fixed_paths;
-  //! Place one particle per interior edge at every extraordinary vertex (thesis 2.2.1).
-  bool extraordinary_seeds = true;
-  Right_hand_rule right_hand_rule = Right_hand_rule::from_right_continues;
-};
 
 namespace internal {
 
@@ -204,22 +185,20 @@ private:
     // since its start vertex was traced when the first one left it.
     occupant_[e] = null_index;
     put_on_graph(e, std::min(p, q));
-    const std::int64_t met = (now + depart_time_[q] + d) / 2;
-    if (depart_time_[q] == now) {
+    const Head_on_meeting met = head_on_meeting(now, depart_time_[q], d);
+    if (met.end == Path_end::head_on_mid_edge) {
       // Head-on in the middle of the edge: the edge is traced, both stop there.
       g_.paths[p].mid_edge_halfedge = h;
       g_.paths[q].mid_edge_halfedge = cur_h_[q];
-      stop(p, Path_end::head_on_mid_edge, q, met);
-      stop(q, Path_end::head_on_mid_edge, p, met);
     } else {
       // Variable speed: q left first, so they meet nearer origin(h); both stop there.
       Motorcycle_path& qp = g_.paths[q];
       qp.halfedges.push_back(cur_h_[q]);
       qp.vertices.push_back(t_.origin(h));
       g_.edge_path[e] = q;
-      stop(p, Path_end::head_on_near_vertex, q, met);
-      stop(q, Path_end::head_on_near_vertex, p, met);
     }
+    stop(p, met.end, q, met.time);
+    stop(q, met.end, p, met.time);
   }
 
   void arrive(std::vector<index_t>& batch, std::int64_t now) {
@@ -230,58 +209,25 @@ private:
       g_.paths[p].vertices.push_back(t_.target(h));
       put_on_graph(e, p);
     }
-    std::sort(batch.begin(), batch.end(), [&](index_t a, index_t b) {
-      index_t va = t_.target(cur_h_[a]), vb = t_.target(cur_h_[b]);
-      return va != vb ? va < vb : a < b;
-    });
     departures_.clear();
-    for (std::size_t i = 0; i < batch.size();) {
-      const index_t w = t_.target(cur_h_[batch[i]]);
-      std::size_t j = i + 1;
-      while (j < batch.size() && t_.target(cur_h_[batch[j]]) == w) ++j;
-      decide(w, &batch[i], j - i, now);
-      i = j;
-    }
+    decide_arrivals(batch, [&](index_t p) { return t_.target(cur_h_[p]); },
+                    [&](index_t w, const index_t* ps, std::size_t k) { decide(w, ps, k, now); });
     for (auto& d : departures_) depart(d.first, d.second, now);
   }
 
-  //! The k particles in `ps` (ascending ids) reach w at time `now`.
+  //! The k particles in `ps` (ascending ids) reach w at time `now` (tracing/motorcycle_rules.h).
   void decide(index_t w, const index_t* ps, std::size_t k, std::int64_t now) {
-    if (traced_time_[w] < now) {
-      // Traced before: an extraordinary vertex, a seed, or a vertex some particle
-      // reached at an earlier time (it may be sitting on it or have left it).
-      const Path_end why = t_.is_extraordinary(w) ? Path_end::extraordinary_vertex : Path_end::traced_vertex;
-      for (std::size_t i = 0; i < k; ++i) stop(ps[i], why, traced_by_[w], now);
-      return;
+    // Traced before: an extraordinary vertex, a seed, or a vertex some particle reached
+    // at an earlier time (it may be sitting on it or have left it).
+    const bool traced_before = traced_time_[w] < now;
+    const index_t go = decide_meeting(
+        t_, w, ps, k, traced_before, traced_by_[w], opt_.right_hand_rule, [&](index_t p) { return cur_h_[p]; },
+        [&](index_t p, Path_end why, index_t blocking) { stop(p, why, blocking, now); });
+    if (!traced_before) {
+      traced_time_[w] = now;
+      traced_by_[w] = go != null_index ? go : ps[0];
     }
-    traced_time_[w] = now;
-    traced_by_[w] = ps[0];
-    if (t_.is_boundary_vertex(w)) {
-      for (std::size_t i = 0; i < k; ++i) stop(ps[i], Path_end::boundary, null_index, now);
-      return;
-    }
-    index_t go = null_index;
-    if (k == 1) {
-      go = ps[0];
-    } else if (k == 2) {
-      const index_t a = ps[0], b = ps[1], ha = cur_h_[a], hb = cur_h_[b];
-      if (t_.straight(ha) == t_.twin(hb)) {
-        stop(a, Path_end::opposite_meeting, b, now);
-        stop(b, Path_end::opposite_meeting, a, now);
-        return;
-      }
-      // Looking along a's direction of travel, b comes from the right when it arrives
-      // along the edge that a would turn right into.
-      const bool b_from_right = t_.twin(hb) == t_.turn_right(ha);
-      const bool b_wins = (opt_.right_hand_rule == Right_hand_rule::from_right_continues) == b_from_right;
-      go = b_wins ? b : a;
-      const index_t lose = b_wins ? a : b;
-      stop(lose, Path_end::right_hand_rule, go, now);
-      traced_by_[w] = go;
-    } else {
-      for (std::size_t i = 0; i < k; ++i) stop(ps[i], Path_end::multiple_meeting, null_index, now);
-      return;
-    }
+    if (go == null_index) return;
     const index_t h = cur_h_[go], next = t_.straight(h);
     if (!branch_.branches(m_, h, next)) {
       departures_.emplace_back(go, next);
