@@ -31,6 +31,7 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/pipeline/bimonotone_stages.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
@@ -150,11 +151,8 @@ std::size_t partition_bimonotone(const FaceGraph& g, FacePartitionMap face_parti
                                  const Traits& traits = Traits()) {
   auto im = make_quad_mesh(g, np);
   Bimonotone_partitioning r = partition_bimonotone(im.mesh, o, traits);
-  using Id = typename boost::property_traits<FacePartitionMap>::value_type;
-  for (index_t f = 0; f < im.mesh.topology.num_faces(); ++f)
-    put(face_partition_map, im.faces[f], static_cast<Id>(r.layout.face_partition[f]));
-  for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e)
-    put(edge_is_partition_boundary_map, im.edge(e, g), r.layout.edge_is_partition_boundary[e] != 0);
+  put_face_ids(im, face_partition_map, r.layout.face_partition);
+  put_edge_flags(im, g, edge_is_partition_boundary_map, r.layout.edge_is_partition_boundary);
   return r.layout.num_partitions();
 }
 

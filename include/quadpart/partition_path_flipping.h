@@ -20,13 +20,13 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/make_quad_mesh.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/optimisation/trace_with_feature_curves.h>
 #include <quadpart/pipeline/path_flipping_stages.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/pipeline/tracing_stages.h>
+#include <quadpart/structure/extract_feature_curves.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <chrono>

@@ -8,8 +8,8 @@
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_mesh.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/partition_path_flipping.h>
+#include <quadpart/structure/extract_feature_curves.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quadpart;

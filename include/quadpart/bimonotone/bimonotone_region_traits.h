@@ -24,6 +24,7 @@
 #define QUADPART_BIMONOTONE_BIMONOTONE_REGION_TRAITS_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/geometry/edge_normal_differences.h>
 #include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/geometry/face_normals.h>
 #include <quadpart/mesh/quad_topology.h>
@@ -76,17 +77,7 @@ public:
   //! `normal_difference` of the two faces of every edge; 0 on boundary edges and where a
   //! normal is undefined (doc/decisions.md: zero-area faces).
   std::vector<double> edge_normal_differences(const Quad_mesh& m, const std::vector<Vec3>& n) const {
-    const Quad_topology& t = m.topology;
-    std::vector<double> d(t.num_edges(), 0.0);
-    for (index_t e = 0; e < t.num_edges(); ++e) {
-      if (t.is_boundary_edge(e)) continue;
-      const index_t h = t.edge_halfedge(e);
-      const Vec3& a = n[t.face(h)];
-      const Vec3& b = n[t.face(t.twin(h))];
-      if (a == Vec3() || b == Vec3()) continue;
-      d[e] = normal_difference(a, b);
-    }
-    return d;
+    return edge_normal_measure(m.topology, n, [this](const Vec3& a, const Vec3& b) { return normal_difference(a, b); });
   }
 
   //! E = F·A/N (3.6.3): F the mean non-flatness of the partition's faces, A = L/W its

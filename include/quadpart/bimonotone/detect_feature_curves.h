@@ -51,7 +51,7 @@ namespace quadpart {
 //! (unless `Curve_monotonicity::keep`), from its end with the smaller coordinate along
 //! the elongation to the other, both ends on the patch boundary or on an earlier curve.
 //! (Not `Feature_curve`: that name is the path-flipping pipeline's curve of thesis 4.2.2.3,
-//! optimisation/extract_feature_curves.h, and both headers meet in the command-line tool.)
+//! structure/extract_feature_curves.h, and both headers meet in the command-line tool.)
 struct Bimonotone_feature_curve {
   index_t patch = null_index;
   std::vector<index_t> vertices;  //!< in order, |edges|+1 of them

@@ -32,6 +32,8 @@
 
 #include <quadpart/bimonotone/internal/patch_grid.h>
 #include <quadpart/exceptions.h>
+#include <quadpart/geometry/edge_normal_differences.h>
+#include <quadpart/geometry/face_nonflatness.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/mesh/quad_topology.h>
 
@@ -84,24 +86,7 @@ struct Feature_region {
   std::size_t length = 0, width = 0;
 };
 
-//! ‖n_a − n_b‖ of the two faces of each edge, indexed by edge; 0 on boundary edges and
-//! where a normal is undefined (the zero vector).
-inline std::vector<double> edge_normal_differences(const Quad_mesh& m, const std::vector<Vec3>& face_normals) {
-  const Quad_topology& t = m.topology;
-  if (static_cast<index_t>(face_normals.size()) != t.num_faces())
-    throw Invalid_parameter("edge_normal_differences: " + std::to_string(face_normals.size()) + " normals for " +
-                            std::to_string(t.num_faces()) + " faces");
-  std::vector<double> d(t.num_edges(), 0.0);
-  for (index_t e = 0; e < t.num_edges(); ++e) {
-    if (t.is_boundary_edge(e)) continue;
-    const index_t h = t.edge_halfedge(e);
-    const Vec3& na = face_normals[t.face(h)];
-    const Vec3& nb = face_normals[t.face(t.twin(h))];
-    if (na == Vec3() || nb == Vec3()) continue;
-    d[e] = norm(na - nb);
-  }
-  return d;
-}
+// ‖n_a − n_b‖ per edge: `edge_normal_differences` (geometry/edge_normal_differences.h).
 
 //! F_i = max over N(q_i) ∩ Q of ‖n_i − n_j‖ (thesis 3.4.1 with N(q) taken inside the
 //! EMG partition Q of q_i; faces of unstructured patches use the faces of their patch
@@ -114,24 +99,7 @@ inline std::vector<double> face_nonflatness_in_patches(const Quad_mesh& m, const
       static_cast<index_t>(emg.face_patch.size()) != t.num_faces())
     throw Invalid_parameter("face_nonflatness_in_patches: per-face arrays do not match the mesh's " +
                             std::to_string(t.num_faces()) + " faces");
-  std::vector<double> F(t.num_faces(), 0.0);
-  for (index_t f = 0; f < t.num_faces(); ++f) {
-    const Vec3& nf = normals[f];
-    if (nf == Vec3()) continue;
-    double best = 0;
-    for (int k = 0; k < 4; ++k) {
-      const index_t start = t.face_halfedge(f, k);
-      index_t o = start;
-      do {
-        const index_t g = t.face(o);
-        if (g != null_index && emg.face_patch[g] == emg.face_patch[f] && normals[g] != Vec3())
-          best = std::max(best, norm(nf - normals[g]));
-        o = t.rotate_ccw(o);
-      } while (o != start);
-    }
-    F[f] = best;
-  }
-  return F;
+  return face_nonflatness_within(t, normals, [&emg](index_t f, index_t g) { return emg.face_patch[g] == emg.face_patch[f]; });
 }
 
 namespace internal {

@@ -32,6 +32,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
 #include <quadpart/structure/base_complex.h>
+#include <quadpart/structure/trace_separatrix.h>
 
 #include <algorithm>
 #include <cmath>
@@ -83,16 +84,6 @@ inline Particle_set make_particle_set(const Quad_mesh& m, const std::vector<inde
   return p;
 }
 
-namespace internal {
-
-//! Which of the two lines through regular vertex origin(out) `out` lies on (bit 1 or 2).
-inline unsigned char line_bit(const Quad_topology& t, index_t out) {
-  const index_t o0 = t.vertex_halfedge(t.origin(out));
-  return (out == o0 || out == t.rotate_ccw(t.rotate_ccw(o0))) ? 1 : 2;
-}
-
-} // namespace internal
-
 //! The base complex of the vertex set {v : vertex_part[v] == part} (all vertices when
 //! `vertex_part` is empty) with separatrices starting at `starts`, in that order.
 //! \param starts halfedges; each leaves a vertex of the set (a particle seed) or enters
@@ -116,21 +107,13 @@ inline Base_complex compute_sub_mesh_base_complex(const Quad_mesh& m, const std:
     if (start_of[h0] != null_index)
       throw Invalid_parameter("sub-mesh base complex: start halfedge " + std::to_string(h0) + " given twice");
     start_of[h0] = id;
-    Separatrix s;
-    index_t h = h0;
-    mark[t.origin(h0)] = id;
-    for (;;) {
-      s.halfedges.push_back(h);
-      const index_t v = t.target(h);
-      if (!inside(v)) { s.end = Separatrix_end::boundary; break; }  // neighbouring vertex
-      if (stop_vertex[v]) { s.end = Separatrix_end::extraordinary_vertex; break; }
-      if (t.is_boundary_vertex(v)) { s.end = Separatrix_end::boundary; break; }
-      if (mark[v] == id) { s.end = Separatrix_end::self_crossing; break; }
-      mark[v] = id;
-      h = t.straight(h);
-      if (h == null_index) { s.end = Separatrix_end::boundary; break; }  // not reached: v is regular interior
-    }
-    bc.separatrices.push_back(std::move(s));
+    bc.separatrices.push_back(trace_separatrix(t, h0, mark, id, [&](index_t v, Separatrix_end& end) {
+      if (!inside(v)) end = Separatrix_end::boundary;  // neighbouring vertex
+      else if (stop_vertex[v]) end = Separatrix_end::extraordinary_vertex;
+      else if (t.is_boundary_vertex(v)) end = Separatrix_end::boundary;
+      else return false;
+      return true;
+    }));
   }
   // Opposites: exact reverses.
   for (Separatrix& s : bc.separatrices) {
@@ -143,17 +126,7 @@ inline Base_complex compute_sub_mesh_base_complex(const Quad_mesh& m, const std:
     if (reverse) s.opposite = j;
   }
   // Edges on the complex and ordinary junctions (vertices of the set crossed by both lines).
-  bc.edge_on_complex.assign(t.num_edges(), 0);
-  for (index_t e = 0; e < t.num_edges(); ++e)
-    if (t.is_boundary_edge(e)) bc.edge_on_complex[e] = 1;
-  std::vector<unsigned char> lines(t.num_vertices(), 0);
-  for (const Separatrix& s : bc.separatrices) {
-    for (index_t h : s.halfedges) bc.edge_on_complex[t.edge(h)] = 1;
-    for (std::size_t k = 0; k + 1 < s.halfedges.size(); ++k) lines[t.target(s.halfedges[k])] |= internal::line_bit(t, s.halfedges[k + 1]);
-    if (s.end == Separatrix_end::self_crossing) lines[s.end_vertex(t)] |= internal::line_bit(t, t.twin(s.halfedges.back()));
-  }
-  for (index_t v = 0; v < t.num_vertices(); ++v)
-    if (lines[v] == 3 && inside(v)) bc.junctions.push_back(v);
+  bc.junctions = mark_complex_edges_and_junctions(t, bc.separatrices, bc.edge_on_complex, inside);
   return bc;
 }
 

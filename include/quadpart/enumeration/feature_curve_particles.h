@@ -3,7 +3,7 @@
 //! Fig. 4.27): highly curved regions that the particles of the extraordinary vertices
 //! cannot reach get particles of their own.
 //!
-//! A feature curve (optimisation/extract_feature_curves.h) is a straight chain of edges
+//! A feature curve (structure/extract_feature_curves.h) is a straight chain of edges
 //! in one parametric direction with θ(e) > ρ (`feature_curve_angle`, degrees), at least
 //! τ edges long (`min_feature_length`). It is kept here when it is *not close to an
 //! extraordinary vertex*: walking on from each of its two ends along its own direction
@@ -25,7 +25,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
+#include <quadpart/structure/extract_feature_curves.h>
 
 #include <algorithm>
 #include <vector>

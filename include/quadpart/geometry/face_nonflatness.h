@@ -8,13 +8,18 @@
 
 #include <quadpart/geometry/face_normals.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 
 #include <algorithm>
 #include <vector>
 
 namespace quadpart {
 
-inline std::vector<double> face_nonflatness(const Quad_topology& t, const std::vector<Vec3>& normals) {
+//! F_i with N(q_i) restricted to the faces g with `in_neighbourhood(i, g)` (the partition
+//! of q_i, for instance: bimonotone/detect_feature_regions.h).
+template <typename InNeighbourhood>
+std::vector<double> face_nonflatness_within(const Quad_topology& t, const std::vector<Vec3>& normals,
+                                            InNeighbourhood in_neighbourhood) {
   std::vector<double> F(t.num_faces(), 0.0);
   for (index_t f = 0; f < t.num_faces(); ++f) {
     const Vec3& nf = normals[f];
@@ -25,13 +30,18 @@ inline std::vector<double> face_nonflatness(const Quad_topology& t, const std::v
       index_t o = start;
       do {
         index_t g = t.face(o);
-        if (g != null_index && normals[g] != Vec3()) best = std::max(best, norm(nf - normals[g]));
+        if (g != null_index && normals[g] != Vec3() && in_neighbourhood(f, g)) best = std::max(best, norm(nf - normals[g]));
         o = t.rotate_ccw(o);
       } while (o != start);
     }
     F[f] = best;
   }
   return F;
+}
+
+//! F_i per face from unit face normals (zero vector = undefined).
+inline std::vector<double> face_nonflatness(const Quad_topology& t, const std::vector<Vec3>& normals) {
+  return face_nonflatness_within(t, normals, [](index_t, index_t) { return true; });
 }
 
 inline std::vector<double> face_nonflatness(const Quad_mesh& m, Face_normal_mode mode = Face_normal_mode::diagonals) {
@@ -44,9 +54,7 @@ template <typename FaceGraph, typename FaceValueMap, typename NamedParameters = 
 void compute_face_nonflatness(const FaceGraph& g, FaceValueMap face_nonflatness_map,
                               const NamedParameters& np = parameters::default_values()) {
   const Face_normal_mode mode = internal::face_normal_mode_of(np);
-  auto im = make_quad_mesh(g, np);
-  std::vector<double> F = face_nonflatness(im.mesh, mode);
-  for (std::size_t f = 0; f < F.size(); ++f) put(face_nonflatness_map, im.faces[f], F[f]);
+  compute_into_face_map(g, face_nonflatness_map, np, [mode](const Quad_mesh& m) { return face_nonflatness(m, mode); });
 }
 
 } // namespace quadpart

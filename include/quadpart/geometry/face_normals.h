@@ -5,6 +5,7 @@
 
 #include <quadpart/mesh/is_degenerate_quad.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/mesh/safe_scale.h>
 #include <quadpart/parameters.h>
 
@@ -72,7 +73,7 @@ void compute_face_normals(const FaceGraph& g, FaceNormalMap face_normal_map,
   auto im = make_quad_mesh(g, np);
   std::vector<Vec3> n = face_normals(im.mesh, mode);
   using Vector = typename boost::property_traits<FaceNormalMap>::value_type;
-  for (std::size_t f = 0; f < n.size(); ++f) put(face_normal_map, im.faces[f], Vector(n[f].x, n[f].y, n[f].z));
+  put_face_values(im, face_normal_map, [&n](index_t f) { return Vector(n[f].x, n[f].y, n[f].z); });
 }
 
 } // namespace quadpart

@@ -18,6 +18,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/layout/internal/develop_patch.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 
 #include <array>
@@ -212,9 +213,8 @@ std::size_t compute_patch_layout(const FaceGraph& g, EdgeOnGraphMap edge_on_grap
   std::vector<std::uint8_t> on_graph(ne);
   for (index_t e = 0; e < ne; ++e) on_graph[e] = get(edge_on_graph_map, im.edge(e, g)) ? 1 : 0;
   Patch_layout L = compute_patch_layout(im.mesh, on_graph);
-  using Id = typename boost::property_traits<FacePatchMap>::value_type;
-  for (index_t f = 0; f < im.mesh.topology.num_faces(); ++f) put(face_patch_map, im.faces[f], static_cast<Id>(L.face_patch[f]));
-  for (index_t e = 0; e < ne; ++e) put(edge_is_patch_boundary_map, im.edge(e, g), L.edge_is_patch_boundary[e] != 0);
+  put_face_ids(im, face_patch_map, L.face_patch);
+  put_edge_flags(im, g, edge_is_patch_boundary_map, L.edge_is_patch_boundary);
   return L.num_patches();
 }
 

@@ -47,7 +47,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/layout/patch_layout.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
+#include <quadpart/optimisation/integrate_feature_curves.h>
 #include <quadpart/optimisation/internal/feature_curve_culprits.h>
 #include <quadpart/tracing/speed_policies.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>

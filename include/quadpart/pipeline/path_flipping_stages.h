@@ -9,10 +9,10 @@
 #define QUADPART_PIPELINE_PATH_FLIPPING_STAGES_H
 
 #include <quadpart/io/read_feature_edges.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/structure/extract_feature_curves.h>
 
 #include <string>
 #include <utility>

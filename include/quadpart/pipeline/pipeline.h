@@ -22,6 +22,7 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/parameter_table.h>
 #include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/progress.h>
@@ -215,12 +216,11 @@ private:
 //! FaceGraph `im` was made from (`make_quad_mesh(g)`). Returns the number of patches.
 template <typename FaceGraph, typename FacePatchMap>
 std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipeline_state& s, FacePatchMap face_patch_map) {
-  using Id = typename boost::property_traits<FacePatchMap>::value_type;
   const bool bimonotone = s.bimonotone.has_layout;
   const std::vector<index_t>& id = bimonotone ? s.bimonotone.layout.face_partition : s.layout.face_patch;
   if (id.size() != im.faces.size())
     throw Invalid_parameter("put_face_patches: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  for (std::size_t f = 0; f < id.size(); ++f) put(face_patch_map, im.faces[f], static_cast<Id>(id[f]));
+  put_face_ids(im, face_patch_map, id);
   return bimonotone ? s.bimonotone.layout.num_partitions() : s.layout.num_patches();
 }
 
@@ -233,7 +233,7 @@ void put_patch_boundaries(const Indexed_quad_mesh<FaceGraph>& im, const FaceGrap
       s.bimonotone.has_layout ? s.bimonotone.layout.edge_is_partition_boundary : s.layout.edge_is_patch_boundary;
   if (b.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
     throw Invalid_parameter("put_patch_boundaries: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e) put(edge_map, im.edge(e, g), b[e] != 0);
+  put_edge_flags(im, g, edge_map, b);
 }
 
 } // namespace quadpart

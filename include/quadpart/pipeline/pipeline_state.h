@@ -20,8 +20,8 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/make_quad_mesh.h>
-#include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/progress.h>
+#include <quadpart/structure/extract_feature_curves.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 #include <quadpart/tracing/speed_policies.h>
 

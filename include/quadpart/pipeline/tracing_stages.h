@@ -8,9 +8,9 @@
 #ifndef QUADPART_PIPELINE_TRACING_STAGES_H
 #define QUADPART_PIPELINE_TRACING_STAGES_H
 
-#include <quadpart/optimisation/extract_feature_curves.h>
 #include <quadpart/optimisation/trace_with_feature_curves.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/structure/extract_feature_curves.h>
 #include <quadpart/tracing/crease_branching.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 

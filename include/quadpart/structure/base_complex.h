@@ -8,7 +8,8 @@
 //! - A boundary extraordinary vertex (valence not 2 or 3) sends separatrices along
 //!   its interior edges only; the boundary itself belongs to the complex.
 //! - Self-crossing (thesis 4.3.1, end of "Notations and Definitions"): a separatrix
-//!   that reaches one of its own internal vertices again is truncated there.
+//!   that reaches one of its own internal vertices again is truncated there
+//!   (structure/trace_separatrix.h, the tracer shared with cut/sub_mesh_base_complex.h).
 //! - `opposite` pairs a separatrix S_i ending at an extraordinary vertex with the one
 //!   that starts there along S_i's last edge, reversed; on a closed mesh without
 //!   self-crossings every separatrix has one. Truncated separatrices have none.
@@ -19,35 +20,15 @@
 #define QUADPART_STRUCTURE_BASE_COMPLEX_H
 
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/mesh/quad_topology.h>
 #include <quadpart/parameters.h>
+#include <quadpart/structure/trace_separatrix.h>
 
 #include <algorithm>
 #include <vector>
 
 namespace quadpart {
-
-//! Why a separatrix ends.
-enum class Separatrix_end {
-  extraordinary_vertex,  //!< reached an extraordinary vertex
-  boundary,              //!< reached the boundary
-  self_crossing          //!< truncated where it crosses itself (thesis 4.3.1)
-};
-
-//! One separatrix S_i: halfedges from its start (an extraordinary vertex) to its end.
-struct Separatrix {
-  std::vector<index_t> halfedges;
-  Separatrix_end end = Separatrix_end::extraordinary_vertex;
-  index_t opposite = null_index;  //!< opp(i), or null_index
-
-  index_t length() const { return static_cast<index_t>(halfedges.size()); }  //!< in edges
-  index_t start_vertex(const Quad_topology& t) const { return t.origin(halfedges.front()); }
-  index_t end_vertex(const Quad_topology& t) const { return t.target(halfedges.back()); }
-  //! The vertex at local coordinate j (0 = start, length() = end), in mesh vertices.
-  index_t vertex(const Quad_topology& t, index_t j) const {
-    return j == 0 ? t.origin(halfedges.front()) : t.target(halfedges[j - 1]);
-  }
-};
 
 //! The base complex: separatrices, traced edges, ordinary junctions and patches.
 struct Base_complex {
@@ -57,27 +38,6 @@ struct Base_complex {
   std::vector<index_t> face_patch;       //!< per face: base-complex patch id (by smallest face)
   index_t num_patches = 0;
 };
-
-namespace internal {
-
-//! Traces one separatrix from outgoing halfedge `o`; `mark` is scratch of size V.
-inline Separatrix trace_separatrix(const Quad_topology& t, index_t o, std::vector<index_t>& mark, index_t stamp) {
-  Separatrix s;
-  index_t h = o;
-  mark[t.origin(o)] = stamp;
-  for (;;) {
-    s.halfedges.push_back(h);
-    const index_t v = t.target(h);
-    if (t.is_extraordinary(v)) { s.end = Separatrix_end::extraordinary_vertex; break; }
-    if (t.is_boundary_vertex(v)) { s.end = Separatrix_end::boundary; break; }
-    if (mark[v] == stamp) { s.end = Separatrix_end::self_crossing; break; }
-    mark[v] = stamp;
-    h = t.straight(h);  // v is a regular interior vertex: straight() is defined
-  }
-  return s;
-}
-
-} // namespace internal
 
 //! Computes the base complex of a validated quad mesh. Linear in the total length
 //! of the separatrices plus the mesh size.
@@ -95,39 +55,18 @@ inline Base_complex compute_base_complex(const Quad_mesh& m) {
       if (!t.is_boundary_edge(t.edge(o))) {
         index_t id = static_cast<index_t>(bc.separatrices.size());
         start_of[o] = id;
-        bc.separatrices.push_back(internal::trace_separatrix(t, o, mark, id));
+        bc.separatrices.push_back(trace_separatrix(t, o, mark, id, [&t](index_t w, Separatrix_end& end) {
+          if (t.is_extraordinary(w)) end = Separatrix_end::extraordinary_vertex;
+          else if (t.is_boundary_vertex(w)) end = Separatrix_end::boundary;
+          else return false;
+          return true;
+        }));
       }
       o = t.rotate_ccw(o);
     } while (o != o0);
   }
 
-  bc.edge_on_complex.assign(t.num_edges(), 0);
-  for (index_t e = 0; e < t.num_edges(); ++e)
-    if (t.is_boundary_edge(e)) bc.edge_on_complex[e] = 1;
-  // Per vertex, which of its (at most two) lines are traced through it: bit 0 for
-  // the line of its vertex_halfedge, bit 1 for the other one (regular vertices).
-  std::vector<unsigned char> lines(t.num_vertices(), 0);
-  for (std::size_t i = 0; i < bc.separatrices.size(); ++i) {
-    Separatrix& s = bc.separatrices[i];
-    for (index_t h : s.halfedges) bc.edge_on_complex[t.edge(h)] = 1;
-    for (std::size_t k = 0; k + 1 < s.halfedges.size(); ++k) {
-      index_t v = t.target(s.halfedges[k]);
-      index_t out = s.halfedges[k + 1];
-      index_t o0 = t.vertex_halfedge(v);
-      bool first_line = (out == o0) || (out == t.rotate_ccw(t.rotate_ccw(o0)));
-      lines[v] |= first_line ? 1 : 2;
-    }
-    if (s.end == Separatrix_end::self_crossing) {
-      // The crossing vertex is internal to the earlier pass; count the crossing line.
-      index_t v = s.end_vertex(t);
-      index_t back = t.twin(s.halfedges.back());
-      index_t o0 = t.vertex_halfedge(v);
-      bool first_line = (back == o0) || (back == t.rotate_ccw(t.rotate_ccw(o0)));
-      lines[v] |= first_line ? 1 : 2;
-    }
-  }
-  for (index_t v = 0; v < t.num_vertices(); ++v)
-    if (lines[v] == 3) bc.junctions.push_back(v);
+  bc.junctions = mark_complex_edges_and_junctions(t, bc.separatrices, bc.edge_on_complex, [](index_t) { return true; });
 
   for (std::size_t i = 0; i < bc.separatrices.size(); ++i) {
     Separatrix& s = bc.separatrices[i];
@@ -170,10 +109,8 @@ std::size_t compute_base_complex(const FaceGraph& g, EdgeIsSeparatrixMap edge_on
                                  FacePatchMap face_patch_map, const NamedParameters& np = parameters::default_values()) {
   auto im = make_quad_mesh(g, np);
   Base_complex bc = compute_base_complex(im.mesh);
-  for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e)
-    put(edge_on_complex_map, im.edge(e, g), bc.edge_on_complex[e] != 0);
-  using Id = typename boost::property_traits<FacePatchMap>::value_type;
-  for (std::size_t f = 0; f < im.faces.size(); ++f) put(face_patch_map, im.faces[f], static_cast<Id>(bc.face_patch[f]));
+  put_edge_flags(im, g, edge_on_complex_map, bc.edge_on_complex);
+  put_face_ids(im, face_patch_map, bc.face_patch);
   return static_cast<std::size_t>(bc.num_patches);
 }
 

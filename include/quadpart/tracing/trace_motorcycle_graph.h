@@ -32,6 +32,7 @@
 
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/tracing/crease_branching.h>
 #include <quadpart/tracing/internal/motorcycle_tracer.h>
 #include <quadpart/tracing/motorcycle_graph.h>
@@ -108,8 +109,7 @@ std::size_t trace_motorcycle_graph(const FaceGraph& g, EdgeOnGraphMap edge_on_gr
                                    const NamedParameters& np = parameters::default_values()) {
   auto im = make_quad_mesh(g, np);
   Motorcycle_graph mg = internal::trace_indexed(im, options);
-  for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e)
-    put(edge_on_graph_map, im.edge(e, g), mg.edge_on_graph[e] != 0);
+  put_edge_flags(im, g, edge_on_graph_map, mg.edge_on_graph);
   return mg.num_paths();
 }
 

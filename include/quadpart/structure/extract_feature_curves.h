@@ -1,6 +1,9 @@
-//! \file optimisation/extract_feature_curves.h
-//! Feature curves (FC, thesis 4.2.2.3): extraction from the dihedral angles, chaining of
-//! user feature edges, and integration into the SC tracer's input.
+//! \file structure/extract_feature_curves.h
+//! Feature curves (FC, thesis 4.2.2.3): extraction from the dihedral angles and chaining
+//! of user feature edges into straight curves of the mesh. In the structure layer, so that
+//! the path-flipping pipeline (optimisation/integrate_feature_curves.h: the curves as
+//! tracer input, 4.2.2.3) and the enumeration (enumeration/feature_curve_particles.h:
+//! feature-curve particles, 4.3.3) both use them.
 //!
 //! Extraction: H = the edges with θ > ρ, edges at an extraordinary vertex first, then by
 //! θ descending (ties by edge id). From the first edge of H, walk straight on in both
@@ -9,21 +12,11 @@
 //! kept curve the edges of H parallel to it in the quads it bounds ("tagged": of the
 //! thesis' "edges sharing a quad" we tag the opposite ones only, so that crossing curves
 //! stay whole), leave H; repeat until H is empty. A walk that comes back to its start closes the curve.
-//!
-//! Integration (thesis 4.2.2.3, types 1–3; reference/doc/thesis_readings.md, type 3): every curve
-//! becomes a fixed path of the tracer, on the graph from the start. At each regular end
-//! a seed continues straight on, outward, away from the curve (type 2: one seed, type 3:
-//! two, type 1 and closed curves: none); where the outward edge does not exist (mesh
-//! boundary) or is already on a curve, no seed is needed. Interior vertices of a curve
-//! are regular (the walk stops at extraordinary vertices), so a type-3 curve is a
-//! straight line through regular vertices only, continued by its two seeds like a
-//! motorcycle track.
-#ifndef QUADPART_OPTIMISATION_EXTRACT_FEATURE_CURVES_H
-#define QUADPART_OPTIMISATION_EXTRACT_FEATURE_CURVES_H
+#ifndef QUADPART_STRUCTURE_EXTRACT_FEATURE_CURVES_H
+#define QUADPART_STRUCTURE_EXTRACT_FEATURE_CURVES_H
 
 #include <quadpart/exceptions.h>
 #include <quadpart/mesh/quad_topology.h>
-#include <quadpart/tracing/motorcycle_rules.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -169,32 +162,6 @@ inline std::vector<Feature_curve> feature_curves_from_edges(const Quad_topology&
     order.push_back(found);
   }
   return internal::grow_curves(t, std::move(in_h), order, 1, false, true);
-}
-
-//! The tracer input of thesis 4.2.2.3: the curves as fixed paths, seeds continuing
-//! outward from their regular ends. Appends to `o`.
-inline void integrate_feature_curves(const Quad_topology& t, const std::vector<Feature_curve>& curves,
-                                     Tracing_options& o) {
-  std::vector<char> on_curve(t.num_edges(), 0);
-  for (const Feature_curve& c : curves) {
-    o.fixed_paths.push_back(c.halfedges);
-    for (index_t h : c.halfedges) on_curve[t.edge(h)] = 1;
-  }
-  std::vector<index_t> seeds;
-  for (const Feature_curve& c : curves) {
-    if (c.type == Feature_curve_type::closed) continue;
-    // Outward: straight on after the last halfedge, and after the first one reversed.
-    for (index_t h : {c.halfedges.back(), t.twin(c.halfedges.front())}) {
-      const index_t v = t.target(h);
-      if (t.is_extraordinary(v) || t.is_boundary_vertex(v)) continue;
-      const index_t s = t.straight(h);
-      if (s == null_index || t.is_boundary_edge(t.edge(s)) || on_curve[t.edge(s)]) continue;
-      seeds.push_back(s);
-    }
-  }
-  std::sort(seeds.begin(), seeds.end());
-  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-  o.extra_seeds.insert(o.extra_seeds.end(), seeds.begin(), seeds.end());
 }
 
 } // namespace quadpart
