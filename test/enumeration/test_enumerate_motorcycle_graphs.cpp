@@ -4,7 +4,8 @@
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/check_quad_mesh.h>
-#include <quadpart/mesh/make_quad_meshes.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include "enumeration/enumeration_fixtures.h"
@@ -231,7 +232,7 @@ BOOST_AUTO_TEST_CASE(search_order_does_not_change_the_set) {
     Quad_mesh m = make_quad_mesh(small_cases()[k].soup);
     for (Enumeration_rule rule : {Enumeration_rule::b4, Enumeration_rule::b4_prime}) {
       Enumeration_options a = with_rule(rule), b = with_rule(rule);
-      b.order = internal::Search_order::natural;
+      b.order = Search_order::natural;
       std::vector<Vector> va, vb;
       Motorcycle_graph_enumerator(m, a).enumerate(Collect{&va});
       Motorcycle_graph_enumerator(m, b).enumerate(Collect{&vb});
