@@ -1,11 +1,13 @@
 // The command-line tool's work at scale, phase by phase, on a generated 10^6-face box
-// (issue "I/O at the speed of the algorithm"): reading the OFF file, building the mesh
-// and partitioning (mcg, pf), writing the outputs (patch_id.txt, patches.ply binary and,
+// (issue "I/O at the speed of the algorithm"): reading the OFF file, building the mesh,
+// partitioning (mcg, pf), writing the outputs (patch_id.txt, patches.ply binary and,
 // for comparison, ASCII, layout.obj, layout.json with the tool's own writer), with the
 // peak resident memory of each phase and in bytes per face. Speeds are given as
 // ratios to the partition measured in the same process, which factors out machine
-// load: the tool's whole run is read + partition + write, so "total/partition" <= 2
-// means the user waits at most as long for input and output as for the algorithm.
+// load: the tool's whole run is read + mesh + partition + write, so "total/partition" <= 2
+// for pf means the user waits at most as long for input and output as for the algorithm
+// (the pf partition is the tool's; the mcg one is the bare trace and layout, without the
+// dihedral angles and the report, so its ratio is only a bound from above).
 //
 //   bench_outputs_at_scale [--k K] [--dir DIR]     (K = 409: 1,003,686 faces)
 #include "bench_arguments.h"
@@ -70,14 +72,19 @@ void print(const std::string& pipeline, const std::vector<Phase>& phases, double
 
 void run(const std::string& pipeline, const std::string& off, const std::string& dir) {
   std::vector<Phase> phases;
+  // As the tool reads: flat quads, the faces parsed beside the vertices on two threads.
   reset_peak();
   auto t = Clock::now();
-  Polygon_soup soup = read_polygon_soup(off);
+  Quad_soup soup = read_quad_soup(off, 2);
   phases.push_back({"read OFF", ms_since(t), peak_kb(), file_mb(off)});
 
   reset_peak();
   t = Clock::now();
   Quad_mesh m = make_quad_mesh(std::move(soup));
+  phases.push_back({"mesh (validation)", ms_since(t), peak_kb(), 0});
+
+  reset_peak();
+  t = Clock::now();
   Patch_layout L;
   if (pipeline == "mcg") {
     L = compute_patch_layout(m, trace_motorcycle_graph(m));
@@ -85,7 +92,7 @@ void run(const std::string& pipeline, const std::string& off, const std::string&
     L = partition_path_flipping(m).layout;  // as the tool runs it, with the MCG reference
   }
   const double partition_ms = ms_since(t);
-  phases.push_back({"mesh + partition", partition_ms, peak_kb(), 0});
+  phases.push_back({"partition", partition_ms, peak_kb(), 0});
   const double faces = m.topology.num_faces();
 
   auto write_phase = [&](const std::string& name, const std::string& file, auto&& write) {

@@ -35,6 +35,18 @@ int run_thesis_pipelines(const Mesh& mesh, const std::string& type) {
     if (!valid || n == 0) status = 1;
   };
 
+  // The function form (README): any FaceGraph in, the caller's property maps out.
+  {
+    quadpart::Path_flipping_partition_options o;
+    o.removal.eta = 0.3;  // parameter eta (4.2.3)
+    const std::size_t n = quadpart::partition_path_flipping(mesh, patch, boundary, o);
+    const std::size_t m = quadpart::partition_cut_and_merge(mesh, patch, boundary);
+    std::cout << type << ", partition_path_flipping: " << n << " patches, partition_cut_and_merge: " << m
+              << " patches\n";
+    if (n == 0 || m == 0) status = 1;
+  }
+
+  // The stage-by-stage form: keys set at run time, the whole state of each run.
   quadpart::Pipeline_state pf = quadpart::Path_flipping_pipeline<>().run(im.mesh);
   report("pf", pf, pf.layout.checks.all());
 

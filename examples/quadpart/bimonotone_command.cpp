@@ -153,7 +153,11 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   // Completion of the EMG the partitions start from (layout/complete_layout.h).
   report["annuli_split"] = r.emg_layout.annuli_split;
   report["completion"] = completion_json(r.emg_layout.completion);
-  report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
+  // read: parsing the file; mesh (added): refinement and validation into the index mesh.
+  report["timings_ms"] = {{"read", in.read_ms},
+                          {"mesh", ms_between(t0, t1) - in.read_ms},
+                          {"partition", ms_between(t1, t2)},
+                          {"fit", ms_between(t2, t3)}};
   if (in.refinement != Refinement::none) report["refine"] = refinement_json(in);
   if (fit && !L.checks.all()) {
     report["fit"] = {{"method", "approximate"}, {"error", "the layout is not valid: no surface fitted"}};

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace cli {
 
@@ -28,10 +29,13 @@ Input_mesh read_input_mesh(const std::string& path, quadpart::Refinement refine)
   // Without refinement the reader refuses the first non-quad face at once, naming its line
   // and the option; only then is the file read again as polygons, to tell a triangle mesh
   // (point to a quad remesher) from a quad-dominant one (keep the reader's message).
-  Polygon_soup soup;
   if (in.refinement == Refinement::none) {
+    // The pure-quad input is read flat (mesh/quad_soup.h): at 10^6 faces this saves a
+    // million small allocations and about 40 MB of fresh memory.
+    Quad_soup quads;
     try {
-      soup = read_polygon_soup(path);
+      // Two threads where the machine has them: the same soup, read sooner.
+      quads = read_quad_soup(path, std::thread::hardware_concurrency() >= 2 ? 2 : 1);
     } catch (const Invalid_input& first) {
       if (std::string(first.what()).find("vertices, not 4") == std::string::npos) throw;
       std::string triangle_mesh;  // the refusal pointing to a quad remesher, if it is one
@@ -48,11 +52,16 @@ Input_mesh read_input_mesh(const std::string& path, quadpart::Refinement refine)
       if (!triangle_mesh.empty()) throw Invalid_input("'" + path + "': " + triangle_mesh);
       throw;
     }
-  } else {
-    Read_options polygons;
-    polygons.allow_polygons = true;
-    soup = read_polygon_soup(path, polygons);
+    in.read_ms = ms_since(t0);
+    in.file_vertices = quads.points.size();
+    in.file_faces = quads.num_faces();
+    in.file_non_quads = 0;
+    in.mesh = make_quad_mesh(std::move(quads), &in.report);
+    return in;
   }
+  Read_options polygons;
+  polygons.allow_polygons = true;
+  Polygon_soup soup = read_polygon_soup(path, polygons);
   in.read_ms = ms_since(t0);
   in.file_vertices = soup.points.size();
   in.file_faces = soup.polygons.size();
@@ -66,19 +75,6 @@ Input_mesh read_input_mesh(const std::string& path, quadpart::Refinement refine)
       throw Invalid_input(named(e.what()));
     }
   }
-  if (in.refinement == Refinement::none) {
-    if (in.file_non_quads > 0) {
-      for (std::size_t f = 0; f < soup.polygons.size(); ++f)
-        if (soup.polygons[f].size() != 4)
-          throw Invalid_input(named("face " + std::to_string(f) + " has " + std::to_string(soup.polygons[f].size()) +
-                                    " vertices, not 4 (" + std::to_string(in.file_non_quads) +
-                                    " faces are not quads); for a quad-dominant mesh use --set refine=linear "
-                                    "(or refine=catmull_clark), which splits every face into quads first"));
-    }
-    in.mesh = make_quad_mesh(std::move(soup), &in.report);
-    return in;
-  }
-
   t0 = std::chrono::steady_clock::now();
   Refined_polygon_soup r;
   try {

@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -227,7 +228,11 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   report["annuli_split"] = L.annuli_split;
   report["completion"] = completion_json(L.completion);
   report["boundary_t_junctions"] = L.boundary_t_junctions;
-  report["timings_ms"] = {{"read", ms_between(t0, t1)}, {"partition", ms_between(t1, t2)}, {"fit", ms_between(t2, t3)}};
+  // read: parsing the file; mesh (added): refinement and validation into the index mesh.
+  report["timings_ms"] = {{"read", in.read_ms},
+                          {"mesh", ms_between(t0, t1) - in.read_ms},
+                          {"partition", ms_between(t1, t2)},
+                          {"fit", ms_between(t2, t3)}};
   if (in.refinement != Refinement::none) report["refine"] = refinement_json(in);
   if (fit && !r.layout.checks.all()) {
     report["fit"] = {{"method", setup.get("fit").text}, {"error", "the layout is not valid: no surface fitted"}};
@@ -250,9 +255,13 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   if (!r.reference.is_null()) report["reference"] = r.reference;
 
   make_directory(dir);
+  // The largest output is written on a thread of its own, side by side with the others
+  // (at 10^6 faces writing is a quarter of the run); each file's bytes do not depend on it.
+  auto ply = std::async(std::launch::async, [&] {
+    write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
+  });
   write_refinement(dir, in);
   write_patch_ids(dir + "/patch_id.txt", L.face_patch);
-  write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
   write_layout_json(dir + "/layout.json", L);
   if (fit && !fitted.surfaces.empty()) {
@@ -260,6 +269,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     write_step(dir + "/surfaces.step", fitted.surfaces);
     write_deviation_ply(dir + "/deviation.ply", m, deviation);
   }
+  ply.get();  // its exception, if any, before the report
   write_json(dir + "/report.json", report);
 
   line.clear();

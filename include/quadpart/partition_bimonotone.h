@@ -40,6 +40,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -148,11 +149,11 @@ std::size_t partition_bimonotone(const FaceGraph& g, FacePartitionMap face_parti
                                  const Bimonotone_partition_options& o = {},
                                  const NamedParameters& np = parameters::default_values(),
                                  const Traits& traits = Traits()) {
-  auto im = make_quad_mesh(g, np);
-  Bimonotone_partitioning r = partition_bimonotone(im.mesh, o, traits);
-  put_face_ids(im, face_partition_map, r.layout.face_partition);
-  put_edge_flags(im, g, edge_is_partition_boundary_map, r.layout.edge_is_partition_boundary);
-  return r.layout.num_partitions();
+  return partition_into_maps(g, face_partition_map, edge_is_partition_boundary_map, np, [&](const Quad_mesh& m) {
+    Bimonotone_layout L = partition_bimonotone(m, o, traits).layout;
+    const std::size_t n = L.num_partitions();
+    return std::make_tuple(std::move(L.face_partition), std::move(L.edge_is_partition_boundary), n);
+  });
 }
 
 }  // namespace quadpart

@@ -39,6 +39,8 @@
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
+#include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/pipeline/cut_and_merge_stages.h>
@@ -49,6 +51,8 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -159,6 +163,28 @@ template <typename Visitor = Pipeline_visitor>
 Cut_and_merge_partition partition_cut_and_merge(const Quad_mesh& m, const Cut_and_merge_options& o = {},
                                                 Visitor&& visitor = Visitor()) {
   return cut_and_merge_partition(m, make_cut_and_merge_pipeline(o).run(m, visitor));
+}
+
+//! `enum` on any FaceGraph (as `partition_bimonotone`): writes the patch id of every face
+//! into `face_patch_map` (key `face_descriptor`) and whether every edge is a patch
+//! boundary (or a mesh-boundary edge) into `edge_is_patch_boundary_map` (key
+//! `edge_descriptor`, value convertible from bool). Returns the number of patches; the
+//! layout is the one of the `Quad_mesh` overload on `make_quad_mesh(g, np).mesh` (the
+//! pf fallback's when the merge does not converge, as there).
+//! \param np optional `vertex_point_map`
+//! 	hrows as the `Quad_mesh` overload; Invalid_input when `g` is not a valid quad mesh
+template <typename FaceGraph, typename FacePatchMap, typename EdgeIsPatchBoundaryMap,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Quad_mesh>::value>>
+std::size_t partition_cut_and_merge(const FaceGraph& g, FacePatchMap face_patch_map,
+                                    EdgeIsPatchBoundaryMap edge_is_patch_boundary_map,
+                                    const Cut_and_merge_options& o = {},
+                                    const NamedParameters& np = parameters::default_values()) {
+  return partition_into_maps(g, face_patch_map, edge_is_patch_boundary_map, np, [&o](const Quad_mesh& m) {
+    Patch_layout L = partition_cut_and_merge(m, o).layout;
+    const std::size_t n = L.num_patches();
+    return std::make_tuple(std::move(L.face_patch), std::move(L.edge_is_patch_boundary), n);
+  });
 }
 
 } // namespace quadpart

@@ -11,6 +11,8 @@
 //!   quadpart::Quad_mesh m = quadpart::make_quad_mesh(soup);
 //!   quadpart::Path_flipping_partition r = quadpart::partition_path_flipping(m);
 //!   // r.layout.face_patch, r.stages[i].global_cost, r.reference_cost ...
+//!   // or on any FaceGraph, writing the caller's property maps:
+//!   std::size_t n = quadpart::partition_path_flipping(surface_mesh, face_patch_map, edge_boundary_map);
 //! \endcode
 #ifndef QUADPART_PARTITION_PATH_FLIPPING_H
 #define QUADPART_PARTITION_PATH_FLIPPING_H
@@ -20,6 +22,7 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/optimisation/trace_with_feature_curves.h>
@@ -31,6 +34,8 @@
 
 #include <chrono>
 #include <string>
+#include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -152,6 +157,28 @@ template <typename Visitor = Pipeline_visitor>
 Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_flipping_partition_options& o = {},
                                                 Visitor&& visitor = Visitor()) {
   return path_flipping_partition(make_path_flipping_pipeline(o).run(m, visitor));
+}
+
+//! The `pf` pipeline on any FaceGraph (as `partition_bimonotone`, in the manner of CGAL's
+//! PMP): writes the patch id of every face into `face_patch_map` (key `face_descriptor`)
+//! and whether every edge is a patch boundary (or a mesh-boundary edge) into
+//! `edge_is_patch_boundary_map` (key `edge_descriptor`, value convertible from bool).
+//! Returns the number of patches; the layout is the one of the `Quad_mesh` overload on
+//! `make_quad_mesh(g, np).mesh`.
+//! \param np optional `vertex_point_map`
+//! 	hrows as the `Quad_mesh` overload; Invalid_input when `g` is not a valid quad mesh
+template <typename FaceGraph, typename FacePatchMap, typename EdgeIsPatchBoundaryMap,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Quad_mesh>::value>>
+std::size_t partition_path_flipping(const FaceGraph& g, FacePatchMap face_patch_map,
+                                    EdgeIsPatchBoundaryMap edge_is_patch_boundary_map,
+                                    const Path_flipping_partition_options& o = {},
+                                    const NamedParameters& np = parameters::default_values()) {
+  return partition_into_maps(g, face_patch_map, edge_is_patch_boundary_map, np, [&o](const Quad_mesh& m) {
+    Patch_layout L = partition_path_flipping(m, o).layout;
+    const std::size_t n = L.num_patches();
+    return std::make_tuple(std::move(L.face_patch), std::move(L.edge_is_patch_boundary), n);
+  });
 }
 
 } // namespace quadpart

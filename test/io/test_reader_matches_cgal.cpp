@@ -3,6 +3,7 @@
 #include "common/mesh_types.h"
 
 #include <quadpart/io/read_polygon_soup.h>
+#include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,6 +32,78 @@ std::uint64_t bits(double d) {
   std::uint64_t b;
   std::memcpy(&b, &d, 8);
   return b;
+}
+
+//! Empty when two meshes have the same topology and report, else what differs.
+std::string compare_meshes(const Quad_mesh& a, const Quad_mesh_report& ra, const Quad_mesh& b,
+                           const Quad_mesh_report& rb) {
+  const Quad_topology &s = a.topology, &t = b.topology;
+  if (s.num_halfedges() != t.num_halfedges() || s.num_edges() != t.num_edges() ||
+      s.num_vertices() != t.num_vertices() || s.num_faces() != t.num_faces() ||
+      s.num_components() != t.num_components())
+    return "sizes differ";
+  for (index_t h = 0; h < s.num_halfedges(); ++h)
+    if (s.origin(h) != t.origin(h) || s.twin(h) != t.twin(h) || s.next(h) != t.next(h) || s.edge(h) != t.edge(h) ||
+        s.straight(h) != t.straight(h))
+      return "halfedge " + std::to_string(h) + " differs";
+  for (index_t v = 0; v < s.num_vertices(); ++v)
+    if (s.vertex_halfedge(v) != t.vertex_halfedge(v) || s.valence(v) != t.valence(v))
+      return "vertex " + std::to_string(v) + " differs";
+  for (index_t f = 0; f < s.num_faces(); ++f)
+    if (s.face_component(f) != t.face_component(f)) return "face " + std::to_string(f) + " differs";
+  if (a.points.size() != b.points.size()) return "points differ";
+  for (std::size_t v = 0; v < a.points.size(); ++v)
+    for (int i = 0; i < 3; ++i)
+      if (bits(a.points[v][i]) != bits(b.points[v][i])) return "point " + std::to_string(v) + " differs";
+  if (ra.edges != rb.edges || ra.boundary_loops != rb.boundary_loops || ra.components != rb.components ||
+      ra.genus != rb.genus || ra.euler_characteristic != rb.euler_characteristic ||
+      ra.degenerate_face_list != rb.degenerate_face_list || ra.structured_tori != rb.structured_tori ||
+      ra.extraordinary_vertices != rb.extraordinary_vertices || ra.interior_valence_histogram != rb.interior_valence_histogram ||
+      ra.boundary_valence_histogram != rb.boundary_valence_histogram || ra.isolated_vertices != rb.isolated_vertices)
+    return "reports differ";
+  return {};
+}
+
+//! Empty when the flat quad reader gives what read_polygon_soup gives (the same refusal,
+//! or the same points and corners), and make_quad_mesh the same mesh from a Quad_soup,
+//! a Polygon_soup and a consumed Polygon_soup; else what differs.
+std::string compare_quad_reader(const std::string& path) {
+  std::string polygon_error, quad_error;
+  Polygon_soup soup;
+  Quad_soup quads;
+  try {
+    soup = read_polygon_soup(path);
+  } catch (const Invalid_input& e) {
+    polygon_error = e.what();
+  }
+  try {
+    quads = read_quad_soup(path);
+  } catch (const Invalid_input& e) {
+    quad_error = e.what();
+  }
+  if (polygon_error != quad_error) return "refusals differ: '" + polygon_error + "', quads '" + quad_error + "'";
+  if (!polygon_error.empty()) return {};
+  if (quads.points.size() != soup.points.size() || quads.num_faces() != soup.polygons.size())
+    return "the quad soup has other sizes";
+  for (std::size_t v = 0; v < soup.points.size(); ++v)
+    for (int i = 0; i < 3; ++i)
+      if (bits(quads.points[v][i]) != bits(soup.points[v][i])) return "quad soup vertex " + std::to_string(v) + " differs";
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f)
+    for (int k = 0; k < 4; ++k)
+      if (quads.corners[4 * f + k] != soup.polygons[f][k]) return "quad soup face " + std::to_string(f) + " differs";
+  Quad_mesh a, b, c;
+  Quad_mesh_report ra, rb, rc;
+  std::string ea, eb, ec;
+  try { a = make_quad_mesh(soup, &ra); } catch (const Invalid_input& e) { ea = e.what(); }
+  try { b = make_quad_mesh(Polygon_soup(soup), &rb); } catch (const Invalid_input& e) { eb = e.what(); }
+  try { c = make_quad_mesh(std::move(quads), &rc); } catch (const Invalid_input& e) { ec = e.what(); }
+  if (ea != eb || ea != ec) return "make_quad_mesh refusals differ: '" + ea + "', '" + eb + "', '" + ec + "'";
+  if (!ea.empty()) return {};
+  const std::string ab = compare_meshes(a, ra, b, rb);
+  if (!ab.empty()) return "consumed Polygon_soup: " + ab;
+  const std::string ac = compare_meshes(a, ra, c, rc);
+  if (!ac.empty()) return "Quad_soup: " + ac;
+  return {};
 }
 
 //! Empty when both readers give the same soup, else what differs.
@@ -65,7 +138,7 @@ std::string compare_with_cgal(const std::string& path) {
       same = static_cast<std::size_t>(soup.polygons[f][k]) == polygons[f][k];
     if (!same) return "face " + std::to_string(f) + " differs";
   }
-  return {};
+  return compare_quad_reader(path);
 }
 
 std::string out(const std::string& name) { return output_dir() + "/cmp_" + name; }
@@ -250,4 +323,110 @@ BOOST_AUTO_TEST_CASE(same_soup_as_cgal_on_generated_files) {
   for (const std::string& p : paths) BOOST_TEST_CONTEXT(p) { BOOST_TEST(compare_with_cgal(p) == ""); }
 }
 
+
+namespace {
+//! Empty when reading `path` on one and on two threads gives the same soup or the same
+//! refusal (polygons and quads alike), else what differs.
+std::string compare_threads(const std::string& path, bool allow_polygons) {
+  auto read = [&](unsigned threads, Polygon_soup& s) -> std::string {
+    Read_options o;
+    o.allow_polygons = allow_polygons;
+    o.threads = threads;
+    try {
+      s = read_polygon_soup(path, o);
+    } catch (const Invalid_input& e) {
+      return e.what();
+    }
+    return "";
+  };
+  Polygon_soup one, two;
+  const std::string e1 = read(1, one), e2 = read(2, two);
+  if (e1 != e2) return "refusals differ: '" + e1 + "', on two threads '" + e2 + "'";
+  if (one.points.size() != two.points.size() || one.polygons != two.polygons) return "the faces differ";
+  for (std::size_t v = 0; v < one.points.size(); ++v)
+    for (int i = 0; i < 3; ++i)
+      if (bits(one.points[v][i]) != bits(two.points[v][i])) return "vertex " + std::to_string(v) + " differs";
+  if (!allow_polygons) {
+    std::string q1, q2;
+    Quad_soup a, b;
+    try { a = read_quad_soup(path, 1); } catch (const Invalid_input& e) { q1 = e.what(); }
+    try { b = read_quad_soup(path, 2); } catch (const Invalid_input& e) { q2 = e.what(); }
+    if (q1 != e1 || q2 != e1) return "quad refusals differ: '" + q1 + "', '" + q2 + "'";
+    if (a.corners != b.corners || a.points.size() != b.points.size()) return "the quad soups differ";
+  }
+  return e1.empty() ? "" : "refused alike: " + e1;
+}
+} // namespace
+
+// Text OFF files large enough (>= 2^16 vertices and faces) for the faces to be parsed on
+// a second thread: the same soup, and the same first refusal, as on one thread.
+BOOST_AUTO_TEST_CASE(off_faces_on_a_second_thread_give_the_same_soup) {
+  Polygon_soup s = make_subdivided_box(110);  // 72,600 faces
+  BOOST_REQUIRE(s.points.size() + s.polygons.size() >= (1u << 16));
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (Vec3& p : s.points) p.x += u(rng);
+  struct Variant {
+    const char* name;
+    bool crlf, comments, vc, fc;
+  };
+  for (const Variant& v : {Variant{"plain", false, false, false, false}, Variant{"crlf_comments", true, true, false, false},
+                           Variant{"colours", false, false, true, true}, Variant{"all", true, true, true, true}}) {
+    const std::string path = out(std::string("threads_") + v.name + ".off");
+    write_off_text(path, s, v.vc ? "COFF" : "OFF", v.crlf, v.comments, v.vc, v.fc);
+    BOOST_TEST_CONTEXT(v.name) {
+      BOOST_TEST(compare_threads(path, false) == "");
+      BOOST_TEST(compare_threads(path, true) == "");
+    }
+  }
+  // Hostile variants: text edited after writing, line by line.
+  const std::string base = out("threads_plain.off");
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(base);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  const std::size_t first_vertex = 2, first_face = 2 + s.points.size();
+  auto variant = [&](const std::string& name, auto&& edit) {
+    std::vector<std::string> l = lines;
+    edit(l);
+    const std::string path = out("threads_" + name + ".off");
+    {
+      std::ofstream o(path, std::ios::binary);
+      for (const std::string& x : l) o << x << '\n';
+    }
+    return path;
+  };
+  const std::string bad_vertex = variant("bad_vertex", [&](auto& l) { l[first_vertex + 500] = "1 2"; });
+  const std::string bad_face = variant("bad_face", [&](auto& l) { l[first_face + 700] = "4 0 1 x 3"; });
+  const std::string both = variant("both", [&](auto& l) {
+    l[first_vertex + 500] = "1 2 nan";
+    l[first_face + 10] = "3 0 1 2";
+  });
+  const std::string comment_lines = variant("comment_lines", [&](auto& l) {
+    l.insert(l.begin() + static_cast<long>(first_face), "# faces follow");
+    l.insert(l.begin() + static_cast<long>(first_vertex + 9), "");
+    l.insert(l.begin() + static_cast<long>(first_vertex + 3), "   # a comment line among the vertices");
+  });
+  const std::string vertex_on_two_lines = variant("vertex_on_two_lines", [&](auto& l) {
+    l[first_vertex + 40] = "0.5 0.25";
+    l.insert(l.begin() + static_cast<long>(first_vertex + 41), "0.125");
+  });
+  const std::string short_faces = variant("short_faces", [&](auto& l) { l.resize(first_face + 1000); });
+  const std::string triangle = variant("triangle", [&](auto& l) { l[first_face + 30000] = "3 0 1 2"; });
+  const std::string missing_vertices = variant("missing_vertices", [&](auto& l) {
+    l.erase(l.begin() + static_cast<long>(first_vertex + 100), l.begin() + static_cast<long>(first_vertex + 200));
+  });
+  for (const std::string& p : {comment_lines})
+    BOOST_TEST_CONTEXT(p) { BOOST_TEST(compare_threads(p, false) == ""); }
+  for (const std::string& p : {bad_vertex, bad_face, both, vertex_on_two_lines, short_faces, triangle, missing_vertices})
+    BOOST_TEST_CONTEXT(p) {
+      const std::string r = compare_threads(p, false);
+      BOOST_TEST(r.rfind("refused alike: ", 0) == 0, r);
+      const std::string rp = compare_threads(p, true);
+      BOOST_TEST((rp.rfind("refused alike: ", 0) == 0 || (rp.empty() && p == triangle)), rp);
+    }
+  // The first refusal in the file wins: the vertex, not the triangle after it.
+  BOOST_TEST(compare_threads(both, false).find("vertex 500") != std::string::npos);
+}
 BOOST_AUTO_TEST_SUITE_END()

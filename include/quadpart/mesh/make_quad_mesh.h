@@ -14,6 +14,7 @@
 #include <quadpart/mesh/face_graph_soup.h>
 #include <quadpart/mesh/internal/analyse_soup.h>
 #include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
 #include <quadpart/mesh/quad_topology.h>
 #include <quadpart/parameters.h>
@@ -25,10 +26,10 @@
 
 namespace quadpart {
 
-//! The validated index form of a soup; throws `Invalid_input` naming the first
-//! offending element. `report`, when given, receives the full report.
-//! Each face's corners are taken from its smallest vertex index on, so that the
-//! topology (and every result) does not depend on where a mesh type starts a face.
+//! The validated index form of a soup (a Polygon_soup or a Quad_soup); throws
+//! `Invalid_input` naming the first offending element. `report`, when given, receives
+//! the full report. Each face's corners are taken from its smallest vertex index on,
+//! so that the topology (and every result) does not depend on where a mesh type starts a face.
 inline Quad_mesh make_quad_mesh(const Polygon_soup& soup, Quad_mesh_report* report = nullptr) {
   Quad_mesh m;
   Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology, true);
@@ -38,17 +39,27 @@ inline Quad_mesh make_quad_mesh(const Polygon_soup& soup, Quad_mesh_report* repo
   return m;
 }
 
-//! As above, consuming `soup`: its points move into the mesh and its polygons are
-//! released as soon as the topology is built (about 60 bytes per face that would
-//! otherwise stay allocated in the caller's moved-from soup for the whole run).
-inline Quad_mesh make_quad_mesh(Polygon_soup&& soup, Quad_mesh_report* report = nullptr) {
+namespace internal {
+template <typename Soup>
+Quad_mesh make_quad_mesh_consuming(Soup& soup, Quad_mesh_report* report) {
   Quad_mesh m;
-  Quad_mesh_report r = internal::analyse_polygon_soup(soup, &m.topology, true);
-  std::vector<std::vector<index_t>>().swap(soup.polygons);
+  Quad_mesh_report r = analyse_polygon_soup(soup, &m.topology, true, &soup);
+  release_soup_faces(soup);  // also when the analysis stopped early
   if (report) *report = r;
   if (!r.valid) throw Invalid_input(r.message);
   m.points = std::move(soup.points);
   return m;
+}
+} // namespace internal
+
+//! As above, consuming `soup`: its points move into the mesh and its faces are released
+//! as soon as the halfedges are built (about 60 bytes per face of a Polygon_soup, whose
+//! memory the rest of the analysis then reuses instead of touching fresh pages).
+inline Quad_mesh make_quad_mesh(Polygon_soup&& soup, Quad_mesh_report* report = nullptr) {
+  return internal::make_quad_mesh_consuming(soup, report);
+}
+inline Quad_mesh make_quad_mesh(Quad_soup&& soup, Quad_mesh_report* report = nullptr) {
+  return internal::make_quad_mesh_consuming(soup, report);
 }
 
 //! The validated index form of a FaceGraph, with the descriptors of its indices:
@@ -73,7 +84,8 @@ struct Indexed_quad_mesh {
 };
 
 template <typename FaceGraph, typename NamedParameters = parameters::Default_named_parameters,
-          typename = std::enable_if_t<!std::is_same<FaceGraph, Polygon_soup>::value>>
+          typename = std::enable_if_t<!std::is_same<FaceGraph, Polygon_soup>::value &&
+                                              !std::is_same<FaceGraph, Quad_soup>::value>>
 Indexed_quad_mesh<FaceGraph> make_quad_mesh(const FaceGraph& g, const NamedParameters& np = parameters::default_values()) {
   auto ig = face_graph_to_soup(g, np);
   // make_quad_mesh(soup) starts every face at its smallest vertex: do the same to

@@ -13,6 +13,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstddef>
+#include <tuple>
 
 namespace quadpart {
 
@@ -57,6 +58,20 @@ void put_face_ids(const Indexed_quad_mesh<FaceGraph>& im, FaceIdMap face_map, co
 template <typename FaceGraph, typename EdgeFlagMap, typename Flags>
 void put_edge_flags(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, EdgeFlagMap edge_map, const Flags& flags) {
   put_edge_values(im, g, edge_map, [&flags](index_t e) { return flags[e] != 0; });
+}
+
+//! The FaceGraph form of a partitioning pipeline (pf, enum, bimonotone): reads `g` once
+//! (`make_quad_mesh(g, np)`, throws `Invalid_input` for an inadmissible mesh), runs
+//! `partition(im.mesh)`, which returns the per-face ids, the per-edge boundary flags and
+//! the number of parts, writes them into `face_map` and `edge_map` and returns the number.
+template <typename FaceGraph, typename FaceMap, typename EdgeMap, typename NamedParameters, typename Partition>
+std::size_t partition_into_maps(const FaceGraph& g, FaceMap face_map, EdgeMap edge_map, const NamedParameters& np,
+                                Partition partition) {
+  auto im = make_quad_mesh(g, np);
+  const auto [ids, flags, parts] = partition(im.mesh);
+  put_face_ids(im, face_map, ids);
+  put_edge_flags(im, g, edge_map, flags);
+  return parts;
 }
 
 } // namespace quadpart

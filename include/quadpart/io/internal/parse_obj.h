@@ -9,6 +9,7 @@
 
 #include <quadpart/io/internal/mesh_file.h>
 #include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_soup.h>
 
 #include <cstring>
 #include <string>
@@ -28,7 +29,9 @@ inline bool obj_skipped_statement(const char* s, std::size_t n) {
   return false;
 }
 
-inline void parse_obj(const Mesh_file& file, bool allow_polygons, Polygon_soup& soup) {
+//! `Soup`: Polygon_soup, or Quad_soup when `allow_polygons` is false.
+template <typename Soup>
+void parse_obj(const Mesh_file& file, bool allow_polygons, Soup& soup) {
   Text_cursor c(file, true);
   // The face with the largest forward index, checked once all vertices are known
   // (a face may name a vertex that a later line defines).
@@ -59,7 +62,7 @@ inline void parse_obj(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
         c.fail_at(kw, "vertex " + std::to_string(soup.points.size() - 1) + " has a non-finite coordinate (NaN or infinity)");
       c.skip_line();  // w, colours
     } else if (n == 1 && *kw == 'f') {
-      const std::size_t f = soup.polygons.size();
+      const std::size_t f = num_soup_faces(soup);
       poly.clear();
       for (;;) {
         c.skip_blanks();
@@ -85,7 +88,7 @@ inline void parse_obj(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
         poly.push_back(static_cast<index_t>(v));
       }
       if (!allow_polygons && poly.size() != 4) c.fail_at(kw, non_quad_message(f, static_cast<long long>(poly.size())));
-      soup.polygons.emplace_back(poly.begin(), poly.end());
+      add_soup_face(soup, poly.data(), poly.data() + poly.size());
       c.skip_line();
     } else if (obj_skipped_statement(kw, n)) {
       c.skip_line();

@@ -10,11 +10,14 @@
 
 #include <quadpart/io/internal/mesh_file.h>
 #include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_soup.h>
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <future>
 #include <string>
+#include <vector>
 
 namespace quadpart {
 namespace internal {
@@ -24,8 +27,8 @@ inline std::uint32_t read_be32(const char* p) {
   return (std::uint32_t(u[0]) << 24) | (std::uint32_t(u[1]) << 16) | (std::uint32_t(u[2]) << 8) | std::uint32_t(u[3]);
 }
 
-inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogeneous, bool allow_polygons,
-                             Polygon_soup& soup) {
+template <typename Soup>
+void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogeneous, bool allow_polygons, Soup& soup) {
   const char* const base = file.data();
   const std::size_t size = file.size();
   std::size_t at = static_cast<std::size_t>(c.pos() - base);
@@ -67,7 +70,8 @@ inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogen
     if (!is_finite(soup.points[v]))
       c.fail_byte(at - (homogeneous ? 16 : 12), what + " has a non-finite coordinate (NaN or infinity)");
   }
-  soup.polygons.resize(static_cast<std::size_t>(nf));
+  reserve_soup_faces(soup, static_cast<std::size_t>(nf));
+  std::vector<index_t> poly;
   for (long long f = 0; f < nf; ++f) {
     const std::string what = "face " + std::to_string(f);
     const std::size_t face_at = at;
@@ -75,7 +79,6 @@ inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogen
     if (n < 0) c.fail_byte(face_at, what + ": negative vertex count " + std::to_string(n));
     if (!allow_polygons && n != 4) c.fail_byte(face_at, non_quad_message(static_cast<std::size_t>(f), n));
     need(static_cast<std::size_t>(n) * 4, what);
-    auto& poly = soup.polygons[f];
     poly.resize(static_cast<std::size_t>(n));
     for (long long k = 0; k < n; ++k) {
       const std::size_t idx_at = at;
@@ -85,6 +88,7 @@ inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogen
                                 std::to_string(nv) + " vertices");
       poly[k] = static_cast<index_t>(i);
     }
+    add_soup_face(soup, poly.data(), poly.data() + n);
     const std::size_t colour_at = at;
     const long long k = i32(what + " (its colour count)");
     if (k < 0 || k > 4) c.fail_byte(colour_at, what + ": a face colour has 0 to 4 components, not " + std::to_string(k));
@@ -93,7 +97,68 @@ inline void parse_off_binary(const Mesh_file& file, Text_cursor& c, bool homogen
   }
 }
 
-inline void parse_off(const Mesh_file& file, bool allow_polygons, Polygon_soup& soup) {
+//! The vertex lines of a text OFF file, from `c` on (after the counts).
+template <typename Soup>
+void parse_off_vertices(Text_cursor& c, long long nv, bool homogeneous, Soup& soup) {
+  const int coords = homogeneous ? 4 : 3;
+  soup.points.resize(static_cast<std::size_t>(nv));
+  for (long long v = 0; v < nv; ++v) {
+    c.skip_space(true);
+    if (c.at_end()) c.fail("expected vertex " + std::to_string(v) + " of " + std::to_string(nv) + ", found the end of the file");
+    double x[4] = {0, 0, 0, 1};
+    for (int i = 0; i < coords; ++i) {
+      if (i > 0) c.skip_blanks();
+      if (c.at_eol() || *c.pos() == '#')
+        c.fail("vertex " + std::to_string(v) + ": expected " + std::to_string(coords) + " coordinates, found " +
+               std::to_string(i));
+      if (!c.try_real(x[i])) c.fail("vertex " + std::to_string(v) + ": expected a coordinate, found " + c.found(c.pos()));
+    }
+    soup.points[v] = {x[0] / x[3], x[1] / x[3], x[2] / x[3]};
+    if (!is_finite(soup.points[v]))
+      c.fail("vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
+    c.skip_line();  // normals, colours, texture coordinates
+  }
+}
+
+//! The face lines of a text OFF file, from `c` on (after the last vertex line). Writes only
+//! the faces of `soup`, so that it may run beside `parse_off_vertices`.
+template <typename Soup>
+void parse_off_faces(Text_cursor& c, long long nf, long long nv, bool allow_polygons, Soup& soup) {
+  reserve_soup_faces(soup, static_cast<std::size_t>(nf));
+  std::vector<index_t> poly;
+  for (long long f = 0; f < nf; ++f) {
+    c.skip_space(true);
+    if (c.at_end()) c.fail("expected face " + std::to_string(f) + " of " + std::to_string(nf) + ", found the end of the file");
+    const char* face_at = c.pos();
+    const long long n = c.integer("the vertex count of a face");
+    if (n < 0) c.fail_at(face_at, "face " + std::to_string(f) + ": negative vertex count " + std::to_string(n));
+    if (!allow_polygons && n != 4) c.fail_at(face_at, non_quad_message(static_cast<std::size_t>(f), n));
+    // Each index takes at least 2 bytes: a lying degree is refused before allocating.
+    if (static_cast<unsigned long long>(n) > c.remaining() / 2 + 1)
+      c.fail_at(face_at, "face " + std::to_string(f) + " declares " + std::to_string(n) +
+                             " vertices, more than the rest of the file can hold");
+    poly.resize(static_cast<std::size_t>(n));
+    for (long long k = 0; k < n; ++k) {
+      c.skip_blanks();
+      if (c.at_eol() || *c.pos() == '#')
+        c.fail("face " + std::to_string(f) + ": expected " + std::to_string(n) + " vertex indices, found " +
+               std::to_string(k));
+      const char* idx_at = c.pos();
+      const long long i = c.integer("a vertex index");
+      if (i < 0 || i >= nv)
+        c.fail_at(idx_at, "face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
+                              ", but the file has " + std::to_string(nv) + " vertices");
+      poly[k] = static_cast<index_t>(i);
+    }
+    add_soup_face(soup, poly.data(), poly.data() + n);
+    c.skip_line();  // a face colour
+  }
+}
+
+//! `Soup`: Polygon_soup, or Quad_soup when `allow_polygons` is false. `threads` >= 2: a
+//! large file's faces are parsed on a second thread (the same soup, the same messages).
+template <typename Soup>
+void parse_off(const Mesh_file& file, bool allow_polygons, Soup& soup, unsigned threads = 1) {
   Text_cursor c(file, true);
   c.skip_space(true);
   const char* kw_at = c.pos();
@@ -130,52 +195,39 @@ inline void parse_off(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
   check_count_fits(c, counts_at, nv, "vertex", "vertices", 6, c.remaining());
   check_count_fits(c, nf_at, nf, "face", "faces", 2, c.remaining() - std::min<std::size_t>(c.remaining(), 6 * nv));
 
-  const int coords = homogeneous ? 4 : 3;
-  soup.points.resize(static_cast<std::size_t>(nv));
-  for (long long v = 0; v < nv; ++v) {
-    c.skip_space(true);
-    if (c.at_end()) c.fail("expected vertex " + std::to_string(v) + " of " + std::to_string(nv) + ", found the end of the file");
-    double x[4] = {0, 0, 0, 1};
-    for (int i = 0; i < coords; ++i) {
-      if (i > 0) c.skip_blanks();
-      if (c.at_eol() || *c.pos() == '#')
-        c.fail("vertex " + std::to_string(v) + ": expected " + std::to_string(coords) + " coordinates, found " +
-               std::to_string(i));
-      if (!c.try_real(x[i])) c.fail("vertex " + std::to_string(v) + ": expected a coordinate, found " + c.found(c.pos()));
-    }
-    soup.points[v] = {x[0] / x[3], x[1] / x[3], x[2] / x[3]};
-    if (!is_finite(soup.points[v]))
-      c.fail("vertex " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)");
-    c.skip_line();  // normals, colours, texture coordinates
+  if (threads < 2 || nv + nf < (1 << 16)) {
+    parse_off_vertices(c, nv, homogeneous, soup);
+    parse_off_faces(c, nf, nv, allow_polygons, soup);
+    return;
   }
-  soup.polygons.resize(static_cast<std::size_t>(nf));
-  for (long long f = 0; f < nf; ++f) {
-    c.skip_space(true);
-    if (c.at_end()) c.fail("expected face " + std::to_string(f) + " of " + std::to_string(nf) + ", found the end of the file");
-    const char* face_at = c.pos();
-    const long long n = c.integer("the vertex count of a face");
-    if (n < 0) c.fail_at(face_at, "face " + std::to_string(f) + ": negative vertex count " + std::to_string(n));
-    if (!allow_polygons && n != 4) c.fail_at(face_at, non_quad_message(static_cast<std::size_t>(f), n));
-    // Each index takes at least 2 bytes: a lying degree is refused before allocating.
-    if (static_cast<unsigned long long>(n) > c.remaining() / 2 + 1)
-      c.fail_at(face_at, "face " + std::to_string(f) + " declares " + std::to_string(n) +
-                             " vertices, more than the rest of the file can hold");
-    auto& poly = soup.polygons[f];
-    poly.resize(static_cast<std::size_t>(n));
-    for (long long k = 0; k < n; ++k) {
-      c.skip_blanks();
-      if (c.at_eol() || *c.pos() == '#')
-        c.fail("face " + std::to_string(f) + ": expected " + std::to_string(n) + " vertex indices, found " +
-               std::to_string(k));
-      const char* idx_at = c.pos();
-      const long long i = c.integer("a vertex index");
-      if (i < 0 || i >= nv)
-        c.fail_at(idx_at, "face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
-                              ", but the file has " + std::to_string(nv) + " vertices");
-      poly[k] = static_cast<index_t>(i);
-    }
-    c.skip_line();  // a face colour
+  // A large file: the faces are parsed on a second thread while this one parses the
+  // vertices. Where the faces begin is found by skipping exactly what the vertex parser
+  // skips on a valid file (per vertex: blanks, empty and comment lines, then its line).
+  // The soup and every message are those of the parse in sequence: a refusal among the
+  // vertices comes first, as in the file; if the vertex parser ends elsewhere than the
+  // scan (it then has refused the file), the faces' result is never used.
+  Text_cursor d = c;
+  for (long long v = 0; v < nv && !d.at_end(); ++v) {
+    d.skip_space(true);
+    d.skip_line();
   }
+  const char* const faces_at = d.pos();
+  auto faces = std::async(std::launch::async, [&soup, d, nf, nv, allow_polygons]() mutable {
+    parse_off_faces(d, nf, nv, allow_polygons, soup);
+  });
+  try {
+    parse_off_vertices(c, nv, homogeneous, soup);
+  } catch (...) {
+    faces.wait();
+    throw;
+  }
+  if (c.pos() == faces_at) {
+    faces.get();  // its refusal, if any
+    return;
+  }
+  faces.wait();  // cannot happen on a file the vertex parser accepted; kept as the guarantee
+  release_soup_faces(soup);
+  parse_off_faces(c, nf, nv, allow_polygons, soup);
 }
 
 } // namespace internal

@@ -9,6 +9,7 @@
 
 #include <quadpart/io/internal/mesh_file.h>
 #include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_soup.h>
 
 #include <cmath>
 #include <cstdint>
@@ -72,7 +73,9 @@ inline double ply_binary_value(const char* p, Ply_type t, bool swap) {
   }
 }
 
-inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& soup) {
+//! `Soup`: Polygon_soup, or Quad_soup when `allow_polygons` is false.
+template <typename Soup>
+void parse_ply(const Mesh_file& file, bool allow_polygons, Soup& soup) {
   // Header: line by line, ASCII.
   Text_cursor h(file, false);
   auto line_words = [&h]() {
@@ -226,7 +229,7 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     // A face element's instances are faces (several face elements append).
     if (is_vertex) soup.points.resize(static_cast<std::size_t>(e.count));
-    if (is_face) soup.polygons.reserve(soup.polygons.size() + static_cast<std::size_t>(e.count));
+    if (is_face) reserve_soup_faces(soup, static_cast<std::size_t>(e.count));
     for (instance = 0; instance < e.count; ++instance) {
       double xyz[3] = {0, 0, 0};
       if (!binary) c.skip_space(false);
@@ -270,7 +273,7 @@ inline void parse_ply(const Mesh_file& file, bool allow_polygons, Polygon_soup& 
             }
             poly[k] = static_cast<index_t>(i);
           }
-          soup.polygons.emplace_back(poly.begin(), poly.end());
+          add_soup_face(soup, poly.data(), poly.data() + poly.size());
         } else {
           for (long long k = 0; k < n; ++k) value(p.type);
         }

@@ -7,11 +7,13 @@
 
 #include <quadpart/mesh/is_degenerate_quad.h>
 #include <quadpart/mesh/polygon_soup.h>
+#include <quadpart/mesh/quad_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
 #include <quadpart/mesh/quad_topology.h>
 
 #include <algorithm>
 #include <numeric>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,17 +25,21 @@ inline std::string edge_name(index_t u, index_t v) {
   return "edge (" + std::to_string(u) + ", " + std::to_string(v) + ")";
 }
 
-//! Validates `soup`; on success and when `topology` is not null, builds it.
-//! Returns the report; `report.valid` tells whether `topology` was built.
+//! Validates `soup` (a Polygon_soup or a Quad_soup); on success and when `topology` is
+//! not null, builds it. Returns the report; `report.valid` tells whether `topology` was built.
 //! With `start_at_smallest`, each face's corners are taken from its smallest vertex
 //! index on (make_quad_mesh: results independent of where a mesh type starts a face).
-inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topology* topology,
-                                             bool start_at_smallest = false) {
+//! With `release` (which must be `&soup`, a soup the caller gives up), the faces are
+//! freed as soon as the halfedges are built, so that their memory is reused by the
+//! arrays that follow instead of fresh pages (which dominate the cost at 10^6 faces).
+template <typename Soup>
+Quad_mesh_report analyse_polygon_soup(const Soup& soup, Quad_topology* topology, bool start_at_smallest = false,
+                                      Soup* release = nullptr) {
   Quad_mesh_report r;
   const index_t nv = static_cast<index_t>(soup.points.size());
-  const index_t nf = static_cast<index_t>(soup.polygons.size());
+  const index_t nf = static_cast<index_t>(num_soup_faces(soup));
   r.vertices = soup.points.size();
-  r.faces = soup.polygons.size();
+  r.faces = num_soup_faces(soup);
 
   auto fail = [&r](Input_problem p, std::string msg) {
     if (r.problem == Input_problem::none) {
@@ -54,7 +60,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   std::vector<index_t> offset(nf + 1, 0);
   bool indices_ok = true;
   for (index_t f = 0; f < nf; ++f) {
-    const auto& poly = soup.polygons[f];
+    const Soup_face poly = soup_face(soup, f);
     offset[f + 1] = offset[f] + static_cast<index_t>(poly.size());
     if (poly.size() != 4) {
       if (r.non_quad_faces++ == 0)
@@ -81,48 +87,88 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   r.pure_quad = (r.non_quad_faces == 0) && nf > 0;
   if (!indices_ok) return r;
 
-  const index_t nh = offset[nf];
-  std::vector<index_t> origin(nh), hface(nh);
-  for (index_t f = 0; f < nf; ++f) {
-    const auto& poly = soup.polygons[f];
-    const index_t n = offset[f + 1] - offset[f];
-    index_t s0 = 0;
-    if (start_at_smallest)
-      s0 = static_cast<index_t>(std::min_element(poly.begin(), poly.end()) - poly.begin());
-    for (index_t k = 0; k < n; ++k) {
-      origin[offset[f] + k] = poly[(k + s0) % n];
-      hface[offset[f] + k] = f;
+  // Degenerate (zero vector area) faces: reported, not an error (doc/decisions.md); found
+  // here, on the file's corner order, while the polygons are still there, and put into
+  // the report only once the mesh is known to be admissible (below).
+  std::vector<index_t> degenerate;
+  if (r.pure_quad && r.non_finite_vertices == 0)
+    for (index_t f = 0; f < nf; ++f) {
+      const Soup_face p = soup_face(soup, f);
+      if (is_degenerate_quad(soup.points[p[0]], soup.points[p[1]], soup.points[p[2]], soup.points[p[3]]))
+        degenerate.push_back(f);
+    }
+
+  // A pure quad soup (every valid input) needs no per-halfedge face and offset arrays:
+  // halfedge k of face f is 4 f + k. The general form serves the report on other soups.
+  const bool quad = r.non_quad_faces == 0;
+  if (quad) std::vector<index_t>().swap(offset);
+  const index_t nh = quad ? 4 * nf : offset[nf];
+  std::vector<index_t> origin, hface(quad ? 0 : nh);
+  bool built = false;
+  if constexpr (std::is_same<Soup, Quad_soup>::value) {
+    // A flat quad soup the caller gives up is already the origin array once each face
+    // starts at its smallest vertex: rotated in place and moved, no copy, no fresh memory.
+    if (release) {
+      std::vector<index_t>& c = release->corners;
+      if (start_at_smallest)
+        for (auto q = c.begin(); q != c.end(); q += 4) std::rotate(q, std::min_element(q, q + 4), q + 4);
+      origin = std::move(c);
+      built = true;
     }
   }
-  auto inext = [&](index_t h) { return h + 1 < offset[hface[h] + 1] ? h + 1 : offset[hface[h]]; };
+  if (!built) {
+    origin.resize(nh);
+    for (index_t f = 0; f < nf; ++f) {
+      const Soup_face poly = soup_face(soup, f);
+      const index_t first = quad ? 4 * f : offset[f];
+      const index_t n = static_cast<index_t>(poly.size());
+      index_t s0 = 0;
+      if (start_at_smallest)
+        s0 = static_cast<index_t>(std::min_element(poly.begin(), poly.end()) - poly.begin());
+      for (index_t k = 0; k < n; ++k) origin[first + k] = poly[(k + s0) % n];
+      if (!quad)
+        for (index_t k = 0; k < n; ++k) hface[first + k] = f;
+    }
+  }
+  if (release) release_soup_faces(*release);  // the faces: no use below
+  auto face_of = [&](index_t h) { return quad ? h / 4 : hface[h]; };
+  auto face_begin = [&](index_t f) { return quad ? 4 * f : offset[f]; };
+  auto face_end = [&](index_t f) { return quad ? 4 * f + 4 : offset[f + 1]; };
+  auto inext = [&](index_t h) {
+    if (quad) return (h & ~index_t(3)) | ((h + 1) & 3);
+    return h + 1 < offset[hface[h] + 1] ? h + 1 : offset[hface[h]];
+  };
   auto itarget = [&](index_t h) { return origin[inext(h)]; };
 
-  // Outgoing interior halfedges per vertex (CSR).
+  // Outgoing interior halfedges per vertex (CSR). (A parallel array of their targets
+  // was measured 3 % slower at 10^6 faces: its 16 MB of fresh pages cost more than the
+  // reads of origin it saves.)
   std::vector<index_t> out_begin(nv + 1, 0), out_list(nh);
   for (index_t h = 0; h < nh; ++h) ++out_begin[origin[h] + 1];
   for (index_t v = 0; v < nv; ++v) out_begin[v + 1] += out_begin[v];
-  {
-    std::vector<index_t> fill(out_begin.begin(), out_begin.end() - 1);
-    for (index_t h = 0; h < nh; ++h) out_list[fill[origin[h]]++] = h;
+  for (index_t h = 0; h < nh; ++h) {
+    const index_t i = out_begin[origin[h]]++;  // out_begin[v] runs to the end of v's run ...
+    out_list[i] = h;
   }
+  for (index_t v = nv; v > 0; --v) out_begin[v] = out_begin[v - 1];  // ... and is moved back
+  out_begin[0] = 0;
   for (index_t v = 0; v < nv; ++v)
     if (out_begin[v] == out_begin[v + 1]) ++r.isolated_vertices;
 
   // Twins; edge-manifoldness; orientation consistency.
   std::vector<index_t> twin(nh, null_index);
   bool edge_manifold = true, oriented = true;
-  // same_dir[h]: another halfedge running u->v as well (orientation conflict partner).
-  std::vector<index_t> same_dir(nh, null_index);
+  // same_dir[h]: another halfedge running u->v as well (orientation conflict partner);
+  // allocated at the first conflict only.
+  std::vector<index_t> same_dir;
   for (index_t h = 0; h < nh; ++h) {
     const index_t u = origin[h], v = itarget(h);
     int n_rev = 0, n_same = 0;
     index_t rev = null_index, same = null_index;
     for (index_t i = out_begin[v]; i < out_begin[v + 1]; ++i)
       if (itarget(out_list[i]) == u) { ++n_rev; rev = out_list[i]; }
-    for (index_t i = out_begin[u]; i < out_begin[u + 1]; ++i) {
-      index_t g = out_list[i];
-      if (g != h && itarget(g) == v) { ++n_same; same = g; }
-    }
+    for (index_t i = out_begin[u]; i < out_begin[u + 1]; ++i)
+      if (out_list[i] != h && itarget(out_list[i]) == v) { ++n_same; same = out_list[i]; }
     if (1 + n_rev + n_same > 2) {
       if (edge_manifold)
         fail(Input_problem::non_manifold_edge,
@@ -130,10 +176,8 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
                  std::to_string(1 + n_rev + n_same) + " faces (non-manifold edge)");
       edge_manifold = false;
     } else if (n_same == 1) {
+      if (same_dir.empty()) same_dir.assign(nh, null_index);
       same_dir[h] = same;
-      if (oriented && edge_manifold) {
-        // Message filled once orientability is known (below).
-      }
       oriented = false;
     } else if (n_rev == 1) {
       twin[h] = rev;
@@ -143,7 +187,11 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   if (!edge_manifold) return r;
 
   // Orientability: 2-colour the faces, "flip" parity across same-direction edges.
-  {
+  // Without a same-direction pair the faces' own orientation is consistent, hence the
+  // mesh orientable: the colouring is needed only to tell the two refusals apart.
+  r.orientable = true;
+  r.consistently_oriented = oriented;
+  if (!oriented) {
     std::vector<signed char> flip(nf, -1);
     std::vector<index_t> stack;
     bool orientable = true;
@@ -154,30 +202,29 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
       while (!stack.empty() && orientable) {
         index_t f = stack.back();
         stack.pop_back();
-        for (index_t h = offset[f]; h < offset[f + 1]; ++h) {
+        for (index_t h = face_begin(f); h < face_end(f); ++h) {
           index_t g = twin[h] != null_index ? twin[h] : same_dir[h];
           if (g == null_index) continue;
           signed char want = twin[h] != null_index ? flip[f] : static_cast<signed char>(1 - flip[f]);
-          index_t fg = hface[g];
+          index_t fg = face_of(g);
           if (flip[fg] < 0) { flip[fg] = want; stack.push_back(fg); }
           else if (flip[fg] != want) orientable = false;
         }
       }
     }
     r.orientable = orientable;
-    r.consistently_oriented = oriented;
-    if (!oriented) {
+    {
       index_t h = 0;
       while (same_dir[h] == null_index) ++h;
       index_t u = origin[h], v = itarget(h);
       if (!orientable)
         fail(Input_problem::non_orientable,
-             "the mesh is not orientable: faces " + std::to_string(hface[h]) + " and " +
-                 std::to_string(hface[same_dir[h]]) + " run along " + edge_name(u, v) +
+             "the mesh is not orientable: faces " + std::to_string(face_of(h)) + " and " +
+                 std::to_string(face_of(same_dir[h])) + " run along " + edge_name(u, v) +
                  " in the same direction and no orientation of the faces fixes that");
       else
         fail(Input_problem::inconsistent_orientation,
-             "faces " + std::to_string(hface[h]) + " and " + std::to_string(hface[same_dir[h]]) +
+             "faces " + std::to_string(face_of(h)) + " and " + std::to_string(face_of(same_dir[h])) +
                  " run along " + edge_name(u, v) +
                  " in the same direction (inconsistent orientation; quadpart never reorients input)");
       return r;
@@ -224,7 +271,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   auto anext = [&](index_t h) { return h < nh ? inext(h) : bnext[h - nh]; };
   auto aprev = [&](index_t h) {
     if (h >= nh) return bprev[h - nh];
-    return h == offset[hface[h]] ? offset[hface[h] + 1] - 1 : h - 1;
+    return h == face_begin(face_of(h)) ? face_end(face_of(h)) - 1 : h - 1;
   };
 
   // Vertex-manifoldness: one fan of outgoing halfedges around each vertex.
@@ -255,6 +302,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
 
   // Edges, in order of their smallest halfedge.
   std::vector<index_t> edge_of(H, null_index), edge_he;
+  edge_he.reserve(static_cast<std::size_t>(nb) + static_cast<std::size_t>(nh - nb) / 2);
   for (index_t h = 0; h < H; ++h)
     if (edge_of[h] == null_index) {
       edge_of[h] = edge_of[twin[h]] = static_cast<index_t>(edge_he.size());
@@ -283,7 +331,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   };
   for (index_t h = 0; h < nh; ++h)
     if (twin[h] < nh) {  // an interior twin (boundary halfedges come after nh)
-      index_t a = find(hface[h]), b = find(hface[twin[h]]);
+      index_t a = find(face_of(h)), b = find(face_of(twin[h]));
       if (a != b) { if (a < b) comp[b] = a; else comp[a] = b; }
     }
   std::vector<index_t> comp_id(nf, null_index);
@@ -302,7 +350,7 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   for (index_t v = 0; v < nv; ++v) {
     if (vout[v] == null_index) continue;
     index_t some = out_list[out_begin[v]];
-    index_t c = comp_id[hface[some]];
+    index_t c = comp_id[face_of(some)];
     comp_chi[c] += 1;
     bool bnd = b_out[v] != null_index;
     int d = valence[v];
@@ -318,14 +366,14 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
   r.extraordinary_vertices += r.boundary_extraordinary_vertices;
   for (index_t e = 0; e < static_cast<index_t>(edge_he.size()); ++e) {
     index_t h = edge_he[e];
-    comp_chi[comp_id[hface[h < nh ? h : twin[h]]]] -= 1;
+    comp_chi[comp_id[face_of(h < nh ? h : twin[h])]] -= 1;
   }
   for (index_t f = 0; f < nf; ++f) comp_chi[comp_id[f]] += 1;
   {
     std::vector<char> seen(nb, 0);
     for (index_t b = 0; b < nb; ++b) {
       if (seen[b]) continue;
-      comp_loops[comp_id[hface[b_of[b]]]] += 1;
+      comp_loops[comp_id[face_of(b_of[b])]] += 1;
       index_t c = b;
       while (!seen[c]) { seen[c] = 1; c = bnext[c] - nh; }
     }
@@ -338,15 +386,8 @@ inline Quad_mesh_report analyse_polygon_soup(const Polygon_soup& soup, Quad_topo
     if (!comp_has_ev[c] && !comp_has_boundary[c]) ++r.structured_tori;
   }
 
-  // Degenerate (zero vector area) faces: reported, not an error (doc/decisions.md).
-  if (r.pure_quad && r.non_finite_vertices == 0)
-    for (index_t f = 0; f < nf; ++f) {
-      const auto& p = soup.polygons[f];
-      if (is_degenerate_quad(soup.points[p[0]], soup.points[p[1]], soup.points[p[2]], soup.points[p[3]])) {
-        ++r.degenerate_faces;
-        r.degenerate_face_list.push_back(f);
-      }
-    }
+  r.degenerate_faces = degenerate.size();
+  r.degenerate_face_list = std::move(degenerate);
 
   r.valid = (r.problem == Input_problem::none);
   if (!r.valid || topology == nullptr) return r;
