@@ -69,7 +69,7 @@ endif()
 find_package(OpenCASCADE CONFIG QUIET)
 if(OpenCASCADE_FOUND)
   message(STATUS "quadpart tests: OpenCASCADE ${OpenCASCADE_VERSION} checks the CAD export")
-  foreach(toolkit TKIGES TKSTEP TKXSBase TKBRep TKG3d TKMath TKernel)
+  foreach(toolkit TKIGES TKSTEP TKXSBase TKBRep TKG3d TKG2d TKMath TKernel)
     find_library(QUADPART_OCCT_${toolkit} ${toolkit} HINTS "${OpenCASCADE_LIBRARY_DIR}")
     if(NOT QUADPART_OCCT_${toolkit})
       message(FATAL_ERROR "OpenCASCADE found but its toolkit ${toolkit} is missing")
@@ -89,6 +89,11 @@ endif()
 set(QUADPART_TEST_SUITES mesh geometry structure io tracing layout layout_completion layout_completion_random fitting enumeration optimisation cut bimonotone concepts pipeline)
 foreach(suite IN LISTS QUADPART_TEST_SUITES)
   add_test(NAME ${suite} COMMAND quadpart_tests --run_test=${suite} --log_level=message)
+  if("address" IN_LIST QUADPART_SANITIZE)
+    # OpenCASCADE (test-only) keeps singletons until exit: suppressed by its library names only.
+    set_tests_properties(${suite} PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan_opencascade.supp:print_suppressions=0")
+  endif()
 endforeach()
 # A suite that a helper adds later must be listed here too: guard against forgetting.
 add_test(NAME all_suites_listed COMMAND ${CMAKE_COMMAND}

@@ -10,6 +10,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -64,6 +65,46 @@ private:
 
 static_assert(is_pipeline_stage<Stage_archetype>(), "the archetype models PipelineStage");
 static_assert(!is_pipeline_stage<int>(), "an int is no stage");
+
+// A pipeline that brings its own state: the engine knows only Pipeline_state_base.
+struct Face_count_state : Pipeline_state_base {
+  std::size_t faces = 0;
+  std::vector<std::string> order;
+};
+// Its state deduced from `applies`.
+struct Count_faces_stage : No_parameters {
+  static constexpr const char* name = "count_faces";
+  void check() const {}
+  bool applies(const Face_count_state&) const { return true; }
+  void run(Face_count_state& s, Stage_record& record) const {
+    s.faces = static_cast<std::size_t>(s.topology().num_faces());
+    s.order.push_back(name);
+    record.name = name;
+    record.patches = s.faces;
+  }
+};
+// Its state declared (`state_type`), for stages whose `applies` is a template.
+struct Declared_state_stage : No_parameters {
+  using state_type = Face_count_state;
+  static constexpr const char* name = "declared";
+  void check() const {}
+  template <class S>
+  bool applies(const S& s) const { return s.faces > 0; }
+  template <class S>
+  void run(S& s, Stage_record&) const { s.order.push_back(name); }
+};
+static_assert(std::is_same<stage_state_t<Count_faces_stage>, Face_count_state>::value, "deduced from applies");
+static_assert(std::is_same<stage_state_t<Declared_state_stage>, Face_count_state>::value, "declared");
+static_assert(std::is_same<stage_state_t<Flat_path_removal_stage>, Pipeline_state>::value, "the thesis state");
+static_assert(is_pipeline_stage<Count_faces_stage>() && is_pipeline_stage<Declared_state_stage>(), "both stages");
+struct Not_a_state {};
+struct Wrong_state_stage : No_parameters {
+  static constexpr const char* name = "wrong";
+  void check() const {}
+  bool applies(const Not_a_state&) const { return true; }
+  void run(Not_a_state&, Stage_record&) const {}
+};
+static_assert(!is_pipeline_stage<Wrong_state_stage>(), "a state must derive from Pipeline_state_base");
 
 struct Stopping_visitor {
   std::vector<std::string> started, finished;
@@ -123,6 +164,18 @@ BOOST_AUTO_TEST_CASE(pipeline_stage_archetype) {
   BOOST_TEST(t.stages.size() == 2u);
   BOOST_TEST(v.finished.size() == 2u);
   BOOST_TEST(v.started.size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(a_pipeline_brings_its_own_state) {
+  const Quad_mesh m = make_quad_mesh(make_subdivided_box(2));
+  Pipeline<Count_faces_stage, Declared_state_stage> p;
+  static_assert(std::is_same<decltype(p)::State, Face_count_state>::value, "the stages' state");
+  const Face_count_state s = p.run(m);
+  BOOST_TEST(s.faces == 24u);
+  BOOST_TEST(s.order == (std::vector<std::string>{"count_faces", "declared"}), boost::test_tools::per_element());
+  BOOST_TEST(s.stages.size() == 1u);  // "declared" does not list itself
+  BOOST_TEST(s.theta.size() == static_cast<std::size_t>(m.topology.num_edges()));
+  BOOST_TEST(s.mesh == &m);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -19,6 +19,7 @@
 #include <quadpart/bimonotone/quadrivial_region_growing.h>
 #include <quadpart/bimonotone/screen_partition_boundaries.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/pipeline/tracing_stages.h>
 #include <quadpart/tracing/crease_branching.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>

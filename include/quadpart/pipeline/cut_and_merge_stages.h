@@ -17,6 +17,7 @@
 #include <quadpart/enumeration/feature_curve_particles.h>
 #include <quadpart/pipeline/path_flipping_stages.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/pipeline_state.h>
 
 #include <chrono>
 #include <string>

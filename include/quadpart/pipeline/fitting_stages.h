@@ -14,6 +14,7 @@
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/pipeline_state.h>
 
 #include <string>
 #include <vector>

@@ -12,6 +12,7 @@
 #include <quadpart/optimisation/flip_paths.h>
 #include <quadpart/optimisation/remove_flat_paths.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/structure/extract_feature_curves.h>
 
 #include <string>

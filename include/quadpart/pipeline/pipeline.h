@@ -8,7 +8,7 @@
 //!   quadpart::Pipeline<quadpart::Speed_control_tracing_stage, quadpart::Flat_path_removal_stage,
 //!                      quadpart::Path_flipping_stage, quadpart::Patch_fitting_stage> p;
 //!   p.set("eta", 0.3);              // reaches Flat_path_removal_stage, the key's owner
-//!   quadpart::Pipeline_state s = p.run(mesh);
+//!   quadpart::Pipeline_state s = p.run(mesh);   // the state type of its stages
 //! \endcode
 //!
 //! Parameters: a stage binds run-time keys to members of its options
@@ -23,14 +23,12 @@
 #include <quadpart/exceptions.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/layout/path_cost.h>
-#include <quadpart/mesh/make_quad_mesh.h>
-#include <quadpart/mesh/put_property_maps.h>
+#include <quadpart/mesh/quad_topology.h>
 #include <quadpart/pipeline/parameter_binding.h>
-#include <quadpart/pipeline/pipeline_state.h>
+#include <quadpart/pipeline/pipeline_state_base.h>
 #include <quadpart/progress.h>
 
 #include <CGAL/Default.h>
-#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -49,20 +47,47 @@ namespace quadpart {
 using CGAL::Default;
 
 //! Visitor of a pipeline run (the default does nothing): `stage_started` may return
-//! false to stop before the stage (`Pipeline_state::stopped_before` names it). A visitor
+//! false to stop before the stage (`stopped_before` of the state names it). A visitor
 //! may also have `void progress(const Progress_event&)` (progress.h): it then receives
 //! the progress of the stages that run long (enumeration, path flipping).
 struct Pipeline_visitor {
-  bool stage_started(const char* /*name*/, const Pipeline_state& /*state*/) { return true; }
-  void stage_finished(const Stage_record& /*record*/, const Pipeline_state& /*state*/) {}
+  template <typename State>
+  bool stage_started(const char* /*name*/, const State& /*state*/) { return true; }
+  template <typename State>
+  void stage_finished(const Stage_record& /*record*/, const State& /*state*/) {}
 };
+
+namespace internal {
+// The state type a stage runs on: its `state_type` when it declares one, otherwise the
+// parameter of its `applies(const State&) const`.
+template <typename M>
+struct applies_parameter {};
+template <typename C, typename R, typename A>
+struct applies_parameter<R (C::*)(const A&) const> { using type = A; };
+template <typename C, typename R, typename A>
+struct applies_parameter<R (C::*)(const A&) const noexcept> { using type = A; };
+template <typename S, typename = void>
+struct stage_state_from_applies {};
+template <typename S>
+struct stage_state_from_applies<S, std::void_t<typename applies_parameter<decltype(&S::applies)>::type>> {
+  using type = typename applies_parameter<decltype(&S::applies)>::type;
+};
+template <typename S, typename = void>
+struct stage_state : stage_state_from_applies<S> {};
+template <typename S>
+struct stage_state<S, std::void_t<typename S::state_type>> { using type = typename S::state_type; };
+} // namespace internal
+
+//! The state type stage `S` reads and writes (doc/concepts/PipelineStage.md).
+template <typename S>
+using stage_state_t = typename internal::stage_state<S>::type;
 
 namespace internal {
 template <typename S, typename = void>
 struct is_pipeline_stage : std::false_type {};
 template <typename S>
 struct is_pipeline_stage<
-    S, std::void_t<decltype(static_cast<const char*>(S::name)),
+    S, std::void_t<stage_state_t<S>, decltype(static_cast<const char*>(S::name)),
                    decltype(std::vector<std::string>(std::declval<const S&>().keys())),
                    decltype(static_cast<const Parameter_info*>(
                        std::declval<const S&>().parameter(std::declval<const std::string&>()))),
@@ -70,10 +95,11 @@ struct is_pipeline_stage<
                                                    std::declval<const Parameter_value&>())),
                    decltype(Parameter_value(std::declval<const S&>().get(std::declval<const std::string&>()))),
                    decltype(std::declval<const S&>().check()),
-                   decltype(bool(std::declval<const S&>().applies(std::declval<const Pipeline_state&>()))),
-                   decltype(std::declval<const S&>().run(std::declval<Pipeline_state&>(),
+                   decltype(bool(std::declval<const S&>().applies(std::declval<const stage_state_t<S>&>()))),
+                   decltype(std::declval<const S&>().run(std::declval<stage_state_t<S>&>(),
                                                          std::declval<Stage_record&>()))>>
-    : std::is_copy_constructible<S> {};
+    : std::bool_constant<std::is_copy_constructible<S>::value &&
+                         std::is_base_of<Pipeline_state_base, stage_state_t<S>>::value> {};
 
 template <typename V, typename = void>
 struct has_progress : std::false_type {};
@@ -107,13 +133,18 @@ inline const Parameter_bindings<Path_cost_parameters>& path_cost_bindings() {
 template <typename S>
 constexpr bool is_pipeline_stage() { return internal::is_pipeline_stage<S>::value; }
 
-//! A pipeline of stages run in order on one `Pipeline_state`.
+//! A pipeline of stages run in order on one state (`State`, the state type of its stages).
 template <typename... Stages>
 class Pipeline {
   static_assert(sizeof...(Stages) > 0, "a pipeline needs at least one stage");
   static_assert((is_pipeline_stage<Stages>() && ...), "every stage must model PipelineStage");
 
 public:
+  //! The state the stages share: the state type of the first stage, which every other
+  //! stage must run on too (a type derived from `Pipeline_state_base`).
+  using State = stage_state_t<std::tuple_element_t<0, std::tuple<Stages...>>>;
+  static_assert((std::is_same<State, stage_state_t<Stages>>::value && ...),
+                "every stage of a pipeline must run on the same state type");
   static constexpr std::size_t size = sizeof...(Stages);
 
   Pipeline() { enabled_.fill(true); }
@@ -186,9 +217,9 @@ public:
   //! Runs the stages in order on `m` (a validated quad mesh, `make_quad_mesh`).
   //! \throws Invalid_parameter from a stage's `check()` before anything runs; what the stages throw
   template <typename Visitor = Pipeline_visitor>
-  Pipeline_state run(const Quad_mesh& m, Visitor&& visitor = Visitor()) const {
+  State run(const Quad_mesh& m, Visitor&& visitor = Visitor()) const {
     std::apply([](const auto&... s) { (s.check(), ...); }, stages_);
-    Pipeline_state state;
+    State state;
     state.mesh = &m;
     state.start = std::chrono::steady_clock::now();
     state.cost = cost;
@@ -212,7 +243,7 @@ private:
       if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
   }
   template <std::size_t I, typename Visitor>
-  void run_from(Pipeline_state& state, Visitor& visitor) const {
+  void run_from(State& state, Visitor& visitor) const {
     if constexpr (I < sizeof...(Stages)) {
       const auto& s = std::get<I>(stages_);
       if (enabled_[I] && s.applies(state)) {
@@ -234,31 +265,6 @@ private:
   std::tuple<Stages...> stages_;
   std::array<bool, sizeof...(Stages)> enabled_{};
 };
-
-//! Copies the patch id of every face (bi-monotone pipelines: the partition id) of a run
-//! on `im.mesh` into `face_patch_map` (key: the FaceGraph's `face_descriptor`) of the
-//! FaceGraph `im` was made from (`make_quad_mesh(g)`). Returns the number of patches.
-template <typename FaceGraph, typename FacePatchMap>
-std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipeline_state& s, FacePatchMap face_patch_map) {
-  const bool bimonotone = s.bimonotone.has_layout;
-  const std::vector<index_t>& id = bimonotone ? s.bimonotone.layout.face_partition : s.layout.face_patch;
-  if (id.size() != im.faces.size())
-    throw Invalid_parameter("put_face_patches: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  put_face_ids(im, face_patch_map, id);
-  return bimonotone ? s.bimonotone.layout.num_partitions() : s.layout.num_patches();
-}
-
-//! Writes whether every edge of `g` is a patch (partition) boundary or a mesh-boundary
-//! edge into `edge_map` (key: `edge_descriptor`, value convertible from bool).
-template <typename FaceGraph, typename EdgeIsPatchBoundaryMap>
-void put_patch_boundaries(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, const Pipeline_state& s,
-                          EdgeIsPatchBoundaryMap edge_map) {
-  const std::vector<std::uint8_t>& b =
-      s.bimonotone.has_layout ? s.bimonotone.layout.edge_is_partition_boundary : s.layout.edge_is_patch_boundary;
-  if (b.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
-    throw Invalid_parameter("put_patch_boundaries: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  put_edge_flags(im, g, edge_map, b);
-}
 
 } // namespace quadpart
 

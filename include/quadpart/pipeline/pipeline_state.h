@@ -1,8 +1,9 @@
-//! \file pipeline_state.h
-//! The layout state that the stages of a pipeline (pipeline/pipeline.h, concept
-//! `PipelineStage`, doc/concepts/PipelineStage.md) read and write. One state runs
-//! through every stage in order; each stage documents which members it reads and
-//! which it writes. Members a pipeline never touches stay empty.
+//! \file pipeline/pipeline_state.h
+//! The state that the stages of the thesis pipelines (concept `PipelineStage`,
+//! doc/concepts/PipelineStage.md) read and write: one state runs through every stage in
+//! order; each stage documents which members it reads and which it writes; members a
+//! pipeline never touches stay empty. The engine (pipeline/pipeline.h) knows only its
+//! base, `Pipeline_state_base`, and takes the state type from its stages.
 #ifndef QUADPART_PIPELINE_PIPELINE_STATE_H
 #define QUADPART_PIPELINE_PIPELINE_STATE_H
 
@@ -20,6 +21,8 @@
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/mesh/put_property_maps.h>
+#include <quadpart/pipeline/pipeline_state_base.h>
 #include <quadpart/progress.h>
 #include <quadpart/structure/extract_feature_curves.h>
 #include <quadpart/tracing/motorcycle_graph.h>
@@ -31,16 +34,6 @@
 #include <vector>
 
 namespace quadpart {
-
-//! One entry of a pipeline's stage list (report.json `stages`): written by the stage
-//! that wants to be listed; the pipeline adds the time.
-struct Stage_record {
-  std::string name;              //!< empty: the stage is not listed
-  double global_cost = 0.0;      //!< G_W after the stage (quad layouts)
-  std::size_t paths = 0;         //!< motorcycle paths after the stage
-  std::size_t patches = 0;       //!< patches (quad layouts) or partitions (bi-monotone)
-  double milliseconds = 0.0;
-};
 
 //! A motorcycle graph traced for comparison (report.json `reference`).
 struct Reference_graph {
@@ -89,14 +82,10 @@ struct Fitting_state {
   bool fitted = false;
 };
 
-//! The shared state of a pipeline run. It points to the mesh it ran on (`mesh`): a state
-//! must not outlive that `Quad_mesh`.
-struct Pipeline_state {
-  const Quad_mesh* mesh = nullptr;                 //!< the input, validated
-  std::vector<double> theta;                       //!< θ(e) in degrees (the region traits may replace it)
-  Path_cost_parameters cost;                       //!< α, ε of F(W) (keys `alpha`, `epsilon`)
-  std::chrono::steady_clock::time_point start;     //!< when the run began (time limits)
-
+//! The state of the thesis pipelines (pf, enum, bimonotone, with fitting), which share
+//! their stages: the quad layout, then one block per pipeline. The members of
+//! `Pipeline_state_base` (mesh, θ, cost, clock, failure, records, progress) come first.
+struct Pipeline_state : Pipeline_state_base {
   // Quad layouts (motorcycle graphs and their patches).
   Motorcycle_graph graph;                          //!< the current motorcycle graph
   bool has_graph = false;
@@ -110,18 +99,6 @@ struct Pipeline_state {
   Cut_and_merge_state cut_and_merge;
   Bimonotone_state bimonotone;
   Fitting_state fitting;
-
-  //! A stage that could not produce its result says why here; later stages whose
-  //! `applies` needs that result are skipped until a stage that recovers (e.g.
-  //! `Fallback_stage`) clears it.
-  std::string failure;
-  std::string stopped_before;                      //!< the stage a visitor stopped before, if any
-  std::vector<Stage_record> stages;
-  //! Set by `Pipeline::run` when its visitor has `progress(const Progress_event&)`
-  //! (progress.h); stages that run long report through it. Empty otherwise.
-  Progress_callback progress;
-
-  const Quad_topology& topology() const { return mesh->topology; }
 };
 
 //! Sets `state.graph` and its layout, completed (layout/complete_layout.h: regions that
@@ -147,6 +124,31 @@ template <typename F>
 decltype(auto) with_tracing_speed(const Pipeline_state& s, F&& f) {
   if (s.speed_control) return f(*s.speed_control);
   return f(Constant_speed{});
+}
+
+//! Copies the patch id of every face (bi-monotone pipelines: the partition id) of a run
+//! on `im.mesh` into `face_patch_map` (key: the FaceGraph's `face_descriptor`) of the
+//! FaceGraph `im` was made from (`make_quad_mesh(g)`). Returns the number of patches.
+template <typename FaceGraph, typename FacePatchMap>
+std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipeline_state& s, FacePatchMap face_patch_map) {
+  const bool bimonotone = s.bimonotone.has_layout;
+  const std::vector<index_t>& id = bimonotone ? s.bimonotone.layout.face_partition : s.layout.face_patch;
+  if (id.size() != im.faces.size())
+    throw Invalid_parameter("put_face_patches: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
+  put_face_ids(im, face_patch_map, id);
+  return bimonotone ? s.bimonotone.layout.num_partitions() : s.layout.num_patches();
+}
+
+//! Writes whether every edge of `g` is a patch (partition) boundary or a mesh-boundary
+//! edge into `edge_map` (key: `edge_descriptor`, value convertible from bool).
+template <typename FaceGraph, typename EdgeIsPatchBoundaryMap>
+void put_patch_boundaries(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, const Pipeline_state& s,
+                          EdgeIsPatchBoundaryMap edge_map) {
+  const std::vector<std::uint8_t>& b =
+      s.bimonotone.has_layout ? s.bimonotone.layout.edge_is_partition_boundary : s.layout.edge_is_patch_boundary;
+  if (b.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
+    throw Invalid_parameter("put_patch_boundaries: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
+  put_edge_flags(im, g, edge_map, b);
 }
 
 } // namespace quadpart

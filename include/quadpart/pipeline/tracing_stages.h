@@ -10,6 +10,7 @@
 
 #include <quadpart/optimisation/trace_with_feature_curves.h>
 #include <quadpart/pipeline/pipeline.h>
+#include <quadpart/pipeline/pipeline_state.h>
 #include <quadpart/structure/extract_feature_curves.h>
 #include <quadpart/tracing/crease_branching.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
