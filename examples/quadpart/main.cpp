@@ -240,7 +240,9 @@ int main(int argc, char** argv) {
       ->required();
   part->add_option("--jobs", jobs, "meshes partitioned at once (several MESH arguments)")->check(CLI::PositiveNumber);
   part->add_option("--pipeline", pipeline, "mcg, emg, sc, pf, enum or bimonotone")->required();
-  part->add_option("--set", sets, "key=value (see the parameter table in the manual)");
+  // One key=value per --set (repeat --set for more), so that a MESH after it stays a MESH.
+  part->add_option("--set", sets, "key=value, one per --set (see the parameter table in the manual)")
+      ->allow_extra_args(false);
   part->add_flag("--fit", fit, "fit B-spline surfaces to the patches");
   part->add_flag("--ascii", ascii, "write patches.ply as ASCII (default: binary little-endian)");
   part->add_option("--out", out, "output folder")->required();

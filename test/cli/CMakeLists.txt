@@ -18,6 +18,10 @@ add_test(NAME cli_partition_unknown_key COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DME
 add_test(NAME cli_partition_bad_value COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;pf\;--set\;alpha=abc\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=bad\ value
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A MESH after --set key=value is a mesh, not a second value of --set.
+add_test(NAME cli_partition_mesh_after_set COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=
+  -DARGS=partition\;--pipeline\;mcg\;--set\;feature_angle=30\;${QUADPART_DATA_DIR}/fandisk_pmp.off\;--out\;${OUT}/mesh_after_set
+  -DEXPECT_RC=0 -DEXPECT_TEXT=fandisk_pmp.off:\ pipeline\ mcg -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 # The manual's parameter table is generated from the bindings (quadpart parameters --markdown).
 add_test(NAME cli_parameter_table COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMANUAL=${PROJECT_SOURCE_DIR}/doc/manual.md
   -P ${CMAKE_CURRENT_SOURCE_DIR}/parameter_table.cmake)

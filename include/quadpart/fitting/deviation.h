@@ -167,6 +167,65 @@ inline double bbox_diagonal(const std::vector<Vec3>& points) {
   return norm(hi - lo);
 }
 
+//! The two-way deviation of one surface, the one path of quad patches (`compute_deviation`)
+//! and trimmed bi-monotone partitions (`fit_bimonotone_partitions`): a w × h grid of
+//! cells in parameter space, grid point (i, j) at (i su, j sv), of which a patch uses every
+//! cell and a partition its own ("the cell mask").
+class Two_way_deviation {
+public:
+  Two_way_deviation(const Mesh_distance& to_mesh, const Bspline_surface& s, const Closest_point_options& newton,
+                    Patch_deviation& pd, Deviation_report& rep)
+      : to_mesh_(to_mesh), s_(s), newton_(newton), pd_(pd), rep_(rep) {}
+
+  //! (a) surface → mesh: samples at (r / sub, t / sub) in grid units, parameters clamped to
+  //! [0, U] × [0, V], wherever a cell around the sample is `occupied(i, j)`. Each distance
+  //! also colours the nearest grid vertex `vertex_at(i, j)` (null_index: none).
+  template <class Occupied, class VertexAt>
+  void sample_surface(long w, long h, double su, double sv, double U, double V, int sub, Occupied occupied,
+                      VertexAt vertex_at) {
+    for (long t = 0; t <= sub * h; ++t)
+      for (long r = 0; r <= sub * w; ++r) {
+        bool inside = false;
+        for (long ci = (r % sub ? r / sub : r / sub - 1); ci <= r / sub && !inside; ++ci)
+          for (long cj = (t % sub ? t / sub : t / sub - 1); cj <= t / sub && !inside; ++cj) inside = occupied(ci, cj);
+        if (!inside) continue;
+        const double gi = static_cast<double>(r) / sub, gj = static_cast<double>(t) / sub;
+        const double d = to_mesh_(s_.evaluate(std::min(gi * su, U), std::min(gj * sv, V)));
+        pd_.surface_to_mesh.add(d);
+        const index_t near = vertex_at((r + sub / 2) / sub, (t + sub / 2) / sub);
+        if (near != null_index) rep_.vertex_surface_to_mesh[near] = std::max(rep_.vertex_surface_to_mesh[near], d);
+      }
+  }
+  //! (b) mesh → surface: vertex v at `p`, closest point by Newton iteration from (u0, v0).
+  void add_vertex(index_t v, const Vec3& p, double u0, double v0) {
+    const Closest_point c = closest_point(s_, p, u0, v0, newton_);
+    pd_.mesh_to_surface.add(c.distance);
+    pd_.newton_not_converged += !c.converged;
+    rep_.vertex_mesh_to_surface[v] = std::max(rep_.vertex_mesh_to_surface[v], c.distance);
+  }
+  //! The surface's union of both directions, and its share of the overall (a).
+  void finish() {
+    pd_.both.add(pd_.surface_to_mesh);
+    pd_.both.add(pd_.mesh_to_surface);
+    rep_.surface_to_mesh.add(pd_.surface_to_mesh);
+  }
+
+private:
+  const Mesh_distance& to_mesh_;
+  const Bspline_surface& s_;
+  const Closest_point_options& newton_;
+  Patch_deviation& pd_;
+  Deviation_report& rep_;
+};
+
+//! The overall (b) and union once every surface is in.
+inline void finish_deviation(Deviation_report& rep) {
+  for (double d : rep.vertex_mesh_to_surface)
+    if (d >= 0) rep.mesh_to_surface.add(d);
+  rep.both.add(rep.surface_to_mesh);
+  rep.both.add(rep.mesh_to_surface);
+}
+
 } // namespace internal
 
 //! Deviation of `surfaces[p]` (fitted to `grids[p]`) from `mesh`, both ways. Grid point
@@ -208,33 +267,15 @@ inline Deviation_report compute_deviation(const Quad_mesh& mesh, const std::vect
         throw Invalid_parameter("compute_deviation: vertex " + std::to_string(v) + " is not a mesh vertex");
     const Bspline_surface& s = surfaces[p];
     const double su = s.u_max() / g.a, sv = s.v_max() / g.b;
-    Patch_deviation& pd = rep.patches[p];
-    // (a) surface → mesh
-    for (int t = 0; t <= k * g.b; ++t)
-      for (int r = 0; r <= k * g.a; ++r) {
-        const double i = static_cast<double>(r) / k, j = static_cast<double>(t) / k;
-        const double d = to_mesh(s.evaluate(std::min(i * su, s.u_max()), std::min(j * sv, s.v_max())));
-        pd.surface_to_mesh.add(d);
-        double& near = rep.vertex_surface_to_mesh[g.vertex((r + k / 2) / k, (t + k / 2) / k)];
-        near = std::max(near, d);
-      }
-    // (b) mesh → surface
+    internal::Two_way_deviation dev(to_mesh, s, options.newton, rep.patches[p], rep);
+    dev.sample_surface(g.a, g.b, su, sv, s.u_max(), s.v_max(), k, [&g](long i, long j) {
+      return i >= 0 && j >= 0 && i < g.a && j < g.b;  // every cell of the patch
+    }, [&g](long i, long j) { return g.vertex(static_cast<int>(i), static_cast<int>(j)); });
     for (int j = 0; j <= g.b; ++j)
-      for (int i = 0; i <= g.a; ++i) {
-        const index_t v = g.vertex(i, j);
-        Closest_point c = closest_point(s, mesh.points[v], i * su, j * sv, options.newton);
-        pd.mesh_to_surface.add(c.distance);
-        pd.newton_not_converged += !c.converged;
-        rep.vertex_mesh_to_surface[v] = std::max(rep.vertex_mesh_to_surface[v], c.distance);
-      }
-    pd.both.add(pd.surface_to_mesh);
-    pd.both.add(pd.mesh_to_surface);
-    rep.surface_to_mesh.add(pd.surface_to_mesh);
+      for (int i = 0; i <= g.a; ++i) dev.add_vertex(g.vertex(i, j), mesh.points[g.vertex(i, j)], i * su, j * sv);
+    dev.finish();
   }
-  for (double d : rep.vertex_mesh_to_surface)
-    if (d >= 0) rep.mesh_to_surface.add(d);
-  rep.both.add(rep.surface_to_mesh);
-  rep.both.add(rep.mesh_to_surface);
+  internal::finish_deviation(rep);
   return rep;
 }
 

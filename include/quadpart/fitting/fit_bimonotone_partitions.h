@@ -376,51 +376,29 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
     trim.points.push_back(trim.points.front());
     trim.vertices.push_back(trim.vertices.front());
 
-    // Deviation (a): samples of the partition's closed cells only.
-    Patch_deviation& pd = rep.patches[p];
+    // The deviation (fitting/deviation.h): samples of the partition's closed cells only,
+    // then every partition vertex from its final parameters.
     const int sub = options.subdivision;
     std::vector<char> cell(static_cast<std::size_t>(P.width) * P.height, 0);
     for (std::size_t k = 0; k < P.faces.size(); ++k) cell[static_cast<std::size_t>(P.face_j[k]) * P.width + P.face_i[k]] = 1;
-    auto occupied = [&](long i, long j) {
-      return i >= 0 && j >= 0 && i < P.width && j < P.height && cell[static_cast<std::size_t>(j) * P.width + i];
-    };
     // Nearest grid point of a sample, for the per-vertex colouring.
     std::vector<index_t> at_grid(static_cast<std::size_t>(P.width + 1) * (P.height + 1), null_index);
     for (std::size_t k = 0; k < dev.vertices.size(); ++k)
       at_grid[static_cast<std::size_t>(dev.gj[k]) * (P.width + 1) + dev.gi[k]] = dev.vertices[k];
-    for (long s = 0; s <= sub * P.height; ++s)
-      for (long r = 0; r <= sub * P.width; ++r) {
-        bool inside = false;
-        for (long ci = (r % sub ? r / sub : r / sub - 1); ci <= r / sub && !inside; ++ci)
-          for (long cj = (s % sub ? s / sub : s / sub - 1); cj <= s / sub && !inside; ++cj) inside = occupied(ci, cj);
-        if (!inside) continue;
-        const double gi = static_cast<double>(r) / sub, gj = static_cast<double>(s) / sub;
-        const double d = to_mesh(surface.evaluate(std::min(gi * su, U), std::min(gj * sv, V)));
-        pd.surface_to_mesh.add(d);
-        const index_t near = at_grid[static_cast<std::size_t>((s + sub / 2) / sub) * (P.width + 1) + (r + sub / 2) / sub];
-        if (near != null_index) rep.vertex_surface_to_mesh[near] = std::max(rep.vertex_surface_to_mesh[near], d);
-      }
-    // Deviation (b): every partition vertex to the surface, from its final parameters.
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      const Closest_point c = closest_point(surface, pts[k], fit.parameters[k].u, fit.parameters[k].v, options.newton);
-      pd.mesh_to_surface.add(c.distance);
-      pd.newton_not_converged += !c.converged;
-      const index_t v = dev.vertices[k];
-      rep.vertex_mesh_to_surface[v] = std::max(rep.vertex_mesh_to_surface[v], c.distance);
-    }
-    pd.both.add(pd.surface_to_mesh);
-    pd.both.add(pd.mesh_to_surface);
-    rep.surface_to_mesh.add(pd.surface_to_mesh);
+    internal::Two_way_deviation two_way(to_mesh, surface, options.newton, rep.patches[p], rep);
+    two_way.sample_surface(P.width, P.height, su, sv, U, V, sub, [&](long i, long j) {
+      return i >= 0 && j >= 0 && i < P.width && j < P.height && cell[static_cast<std::size_t>(j) * P.width + i];
+    }, [&](long i, long j) { return at_grid[static_cast<std::size_t>(j) * (P.width + 1) + i]; });
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      two_way.add_vertex(dev.vertices[k], pts[k], fit.parameters[k].u, fit.parameters[k].v);
+    two_way.finish();
 
     for (index_t v : dev.vertices) slot[v] = null_index;
     out.surfaces.push_back(std::move(surface));
     out.trims.push_back(std::move(trim));
     out.partitions.push_back(std::move(fit));
   }
-  for (double d : rep.vertex_mesh_to_surface)
-    if (d >= 0) rep.mesh_to_surface.add(d);
-  rep.both.add(rep.surface_to_mesh);
-  rep.both.add(rep.mesh_to_surface);
+  internal::finish_deviation(rep);
   return out;
 }
 
