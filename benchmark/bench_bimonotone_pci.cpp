@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
     const double ms = best_ms(3, [&] {
       out = improve_partition_configuration(m, r.layout, r.face_nonflatness, r.face_normals);
     });
-    std::printf("%-16s %8d %8zu %8zu %10.2f %12.3f%s\n", file, m.topology.num_faces(), r.layout.num_partitions(),
-                out.num_partitions(), ms, ms * 1e4 / m.topology.num_faces(), out.checks.all() ? "" : "  CHECKS FAIL");
+    std::printf("%-16s %8d %8zu %8zu %10.2f %12.3f%s\n", file, m.topology.num_faces(), r.layout.num_patches(),
+                out.num_patches(), ms, ms * 1e4 / m.topology.num_faces(), out.checks.all() ? "" : "  CHECKS FAIL");
   }
   return 0;
 }

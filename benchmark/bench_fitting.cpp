@@ -104,8 +104,12 @@ int main(int argc, char** argv) {
     for (Vec3& p : mesh.points) p.z = std::sin(0.1 * p.x) * std::cos(0.13 * p.y);
     const Quad_topology& t = mesh.topology;
     Bimonotone_layout L;
-    L.partitions.resize(2);
-    L.face_partition.assign(t.num_faces(), 0);
+    L.kind = Layout_kind::bimonotone_partitions;
+    L.patches.resize(2);
+    L.face_patch.assign(t.num_faces(), 0);
+    L.face_i.assign(t.num_faces(), null_index);
+    L.face_j.assign(t.num_faces(), null_index);
+    L.face_frame.assign(t.num_faces(), 0);
     for (index_t f = 0; f < t.num_faces(); ++f) {
       int r = 0;  // the corner at the lowest vertex index is the cell's (i, j) corner
       for (int q = 1; q < 4; ++q)
@@ -113,15 +117,15 @@ int main(int argc, char** argv) {
       const index_t v = t.face_vertex(f, r);
       const int i = v % (k + 1), j = v / (k + 1);
       const int p = (i >= k / 2 && j >= k / 2) ? 1 : 0;
-      L.face_partition[f] = p;
-      Bimonotone_partition& P = L.partitions[p];
+      L.face_patch[f] = p;
+      Bimonotone_partition& P = L.patches[p];
       P.faces.push_back(f);
-      P.face_i.push_back(i - (p ? k / 2 : 0));
-      P.face_j.push_back(j - (p ? k / 2 : 0));
-      P.face_frame.push_back(static_cast<std::uint8_t>(r));
+      L.face_i[f] = i - (p ? k / 2 : 0);
+      L.face_j[f] = j - (p ? k / 2 : 0);
+      L.face_frame[f] = static_cast<std::uint8_t>(r);
     }
-    L.partitions[0].width = L.partitions[0].height = k;
-    L.partitions[1].width = L.partitions[1].height = k - k / 2;
+    L.patches[0].a = L.patches[0].b = k;
+    L.patches[1].a = L.patches[1].b = k - k / 2;
     auto t0 = Clock::now();
     Partition_surfaces r = fit_bimonotone_partitions(mesh, L);
     double sec = std::chrono::duration<double>(Clock::now() - t0).count();

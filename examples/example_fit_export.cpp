@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   const Partition_surfaces& f = b.fitting.partitions;
   write_iges(dir + "/bimonotone_surfaces.igs", f.surfaces, f.trims);
   write_step(dir + "/bimonotone_surfaces.step", f.surfaces, f.trims);
-  std::cout << "bimonotone: " << b.bimonotone.layout.num_partitions() << " partitions, " << f.surfaces.size()
+  std::cout << "bimonotone: " << b.layout.num_patches() << " partitions, " << f.surfaces.size()
             << " trimmed surfaces, deviation rms " << f.deviation.both.rms << " -> " << dir
             << "/bimonotone_surfaces.{igs,step}\n";
   return 0;

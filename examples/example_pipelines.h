@@ -58,7 +58,7 @@ int run_thesis_pipelines(const Mesh& mesh, const std::string& type) {
   quadpart::Bimonotone_pipeline<> bimonotone;
   bimonotone.set("shape", 0.6);  // P_beta: larger partitions (thesis 3.5)
   quadpart::Pipeline_state bm = bimonotone.run(im.mesh);
-  report("bimonotone", bm, bm.bimonotone.layout.checks.all());
+  report("bimonotone", bm, bm.layout.checks.all());
   return status;
 }
 

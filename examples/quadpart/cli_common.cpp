@@ -1,8 +1,10 @@
 // Small helpers of the command-line tool: output folders, JSON files, shapes.
 #include "cli_common.h"
+#include "write_layout_json.h"
 
 #include <quadpart/exceptions.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_polygon_soup.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/mesh/generators.h>
@@ -11,6 +13,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <system_error>
 
 #include <fcntl.h>
@@ -129,6 +132,27 @@ void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_r
 }
 
 //! patch_id.txt: one id per input face, in input order.
+//! The layout files of DIR for either kind of layout (doc/command_line.md): patch_id.txt,
+//! patches.ply, layout.obj and layout.json. The largest, patches.ply, is written on a thread
+//! of its own, side by side with the others (at 10^6 faces writing is a quarter of the
+//! run); each file's bytes do not depend on it.
+void write_layout_files(const std::string& dir, const quadpart::Quad_mesh& m, const quadpart::Patch_layout& L,
+                        bool ascii) {
+  using namespace quadpart;
+  auto ply = std::async(std::launch::async, [&] {
+    write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
+  });
+  try {
+    write_patch_ids(dir + "/patch_id.txt", L.face_patch);
+    write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
+    write_layout_json(dir + "/layout.json", L);
+  } catch (...) {
+    ply.wait();
+    throw;
+  }
+  ply.get();  // its exception, if any
+}
+
 void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch) {
   quadpart::internal::write_file_atomically(path, [&](std::ostream& out) {
     for (quadpart::index_t id : face_patch) out << id << '\n';

@@ -4,6 +4,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
 
@@ -56,6 +57,11 @@ void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_r
 
 //! patch_id.txt: one id per input face, in input order.
 void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch);
+
+//! patch_id.txt, patches.ply (binary unless `ascii`), layout.obj and layout.json of
+//! either kind of layout into `dir` (doc/command_line.md).
+void write_layout_files(const std::string& dir, const quadpart::Quad_mesh& m, const quadpart::Patch_layout& L,
+                        bool ascii);
 
 //! Writes OBJ for *.obj, ASCII PLY for *.ply and OFF otherwise.
 void write_off(const std::string& path, const quadpart::Polygon_soup& soup);

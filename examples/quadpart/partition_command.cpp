@@ -31,7 +31,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -222,9 +221,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   report["global_cost"] = r.global_cost;
   report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", feature_total}, {"on_boundary", feature_on_boundary}};
   report["valid"] = L.checks.all();
-  report["checks"] = {{"structured_disks", L.checks.structured_disks},
-                      {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
-                      {"no_dangling_track", L.checks.no_dangling_track}};
+  report["checks"] = layout_checks_json(L);
   report["annuli_split"] = L.annuli_split;
   report["completion"] = completion_json(L.completion);
   report["boundary_t_junctions"] = L.boundary_t_junctions;
@@ -255,21 +252,13 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   if (!r.reference.is_null()) report["reference"] = r.reference;
 
   make_directory(dir);
-  // The largest output is written on a thread of its own, side by side with the others
-  // (at 10^6 faces writing is a quarter of the run); each file's bytes do not depend on it.
-  auto ply = std::async(std::launch::async, [&] {
-    write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
-  });
   write_refinement(dir, in);
-  write_patch_ids(dir + "/patch_id.txt", L.face_patch);
-  write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
-  write_layout_json(dir + "/layout.json", L);
+  write_layout_files(dir, m, L, ascii);
   if (fit && !fitted.surfaces.empty()) {
     write_iges(dir + "/surfaces.igs", fitted.surfaces);
     write_step(dir + "/surfaces.step", fitted.surfaces);
     write_deviation_ply(dir + "/deviation.ply", m, deviation);
   }
-  ply.get();  // its exception, if any, before the report
   write_json(dir + "/report.json", report);
 
   line.clear();

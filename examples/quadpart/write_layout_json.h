@@ -5,7 +5,7 @@
 #define QUADPART_CLI_WRITE_LAYOUT_JSON_H
 
 #include <quadpart/io/internal/atomic_file.h>
-#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/region_layout.h>
 
 #include <nlohmann/json.hpp>
 
@@ -56,20 +56,31 @@ private:
   std::string buffer_;
 };
 
-//! layout.json (doc/command_line.md), compact and streamed: every patch's corners, its
-//! size a×b and the [face, i, j] of its faces.
+//! layout.json (doc/command_line.md), compact and streamed, for either kind of layout:
+//! every region's corners, its size a×b and the [face, i, j] of its faces. Quad patches
+//! list their four grid corners and `from_annulus`; bi-monotone partitions their turning
+//! corners, `bimonotone` and `planar`.
 inline void write_layout_json(const std::string& path, const quadpart::Patch_layout& L) {
+  const bool partitions = L.kind == quadpart::Layout_kind::bimonotone_partitions;
   quadpart::internal::write_file_atomically(path, [&](std::ostream& out) {
     Compact_json_writer w(out);
-    w.raw("{\"schema_version\":1,\"face_fields\":[\"face\",\"i\",\"j\"],\"corner_order\":")
-        .string("grid points (0,0), (a,0), (a,b), (0,b)")
-        .raw(",\"patches\":[");
+    w.raw("{\"schema_version\":1,\"face_fields\":[\"face\",\"i\",\"j\"],\"corner_order\":");
+    if (partitions)
+      w.string("grid points where the partition boundary turns, sorted by (j, i)")
+          .raw(",\"size\":")
+          .string("a x b is the extent of the partition's grid; its faces fill one segment of every row and column");
+    else
+      w.string("grid points (0,0), (a,0), (a,b), (0,b)");
+    w.raw(",\"patches\":[");
     for (std::size_t p = 0; p < L.patches.size(); ++p) {
       const quadpart::Patch& P = L.patches[p];
       w.raw(p ? ",{\"id\":" : "{\"id\":").number(p).raw(",\"structured\":").boolean(P.structured);
+      if (partitions) w.raw(",\"bimonotone\":true,\"planar\":").boolean(P.planar);
       w.raw(",\"a\":").number(P.a).raw(",\"b\":").number(P.b).raw(",\"corners\":[");
-      for (int c = 0; c < 4; ++c) w.raw(c ? "," : "").number(P.corners[c]);
-      w.raw("],\"from_annulus\":").boolean(P.from_annulus).raw(",\"faces\":[");
+      for (std::size_t c = 0; c < P.corners.size(); ++c) w.raw(c ? "," : "").number(P.corners[c]);
+      w.raw("]");
+      if (!partitions) w.raw(",\"from_annulus\":").boolean(P.from_annulus);
+      w.raw(",\"faces\":[");
       for (std::size_t k = 0; k < P.faces.size(); ++k) {
         const quadpart::index_t f = P.faces[k];
         w.raw(k ? ",[" : "[").number(f).raw(",").number(L.face_i[f]).raw(",").number(L.face_j[f]).raw("]");
@@ -79,6 +90,18 @@ inline void write_layout_json(const std::string& path, const quadpart::Patch_lay
     w.raw("]}\n");
     w.flush();
   });
+}
+
+//! report.json's `checks` of either kind of layout (doc/command_line.md).
+inline nlohmann::ordered_json layout_checks_json(const quadpart::Patch_layout& L) {
+  const quadpart::Patch_layout_checks& c = L.checks;
+  if (L.kind == quadpart::Layout_kind::bimonotone_partitions)
+    return {{"bimonotone", c.bimonotone},
+            {"no_interior_extraordinary_vertex", c.no_interior_extraordinary_vertex},
+            {"no_feature_edge_inside", c.no_feature_edge_inside}};
+  return {{"structured_disks", c.structured_disks},
+          {"no_interior_extraordinary_vertex", c.no_interior_extraordinary_vertex},
+          {"no_dangling_track", c.no_dangling_track}};
 }
 
 } // namespace cli

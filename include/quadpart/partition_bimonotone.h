@@ -15,12 +15,12 @@
 //! \code
 //!   quadpart::Quad_mesh m = quadpart::make_quad_mesh(soup);
 //!   quadpart::Bimonotone_partitioning r = quadpart::partition_bimonotone(m, {});
-//!   // r.layout.face_partition, r.layout.checks.all(), r.stages[k].partitions ...
+//!   // r.layout.face_patch, r.layout.checks.all(), r.stages[k].partitions ...
 //! \endcode
 #ifndef QUADPART_PARTITION_BIMONOTONE_H
 #define QUADPART_PARTITION_BIMONOTONE_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/bimonotone/bimonotone_region_traits.h>
 #include <quadpart/bimonotone/detect_feature_curves.h>
 #include <quadpart/bimonotone/improve_partition_configuration.h>
@@ -119,7 +119,7 @@ Bimonotone_pipeline<Traits> make_bimonotone_pipeline(const Bimonotone_partition_
 inline Bimonotone_partitioning bimonotone_partitioning(Pipeline_state&& s) {
   Bimonotone_state& b = s.bimonotone;
   Bimonotone_partitioning r{std::move(s.graph), std::move(b.emg_layout), std::move(b.features),
-                            std::move(b.edge_is_screened), std::move(b.qrg_layout), std::move(b.layout), {},
+                            std::move(b.edge_is_screened), std::move(b.qrg_layout), std::move(s.layout), {},
                             std::move(b.face_normals), std::move(b.face_nonflatness),
                             std::move(b.edge_normal_difference), std::move(s.theta)};
   for (const Stage_record& x : s.stages) r.stages.push_back(Bimonotone_stage{x.name, x.patches, x.milliseconds});
@@ -149,11 +149,8 @@ std::size_t partition_bimonotone(const FaceGraph& g, FacePartitionMap face_parti
                                  const Bimonotone_partition_options& o = {},
                                  const NamedParameters& np = parameters::default_values(),
                                  const Traits& traits = Traits()) {
-  return partition_into_maps(g, face_partition_map, edge_is_partition_boundary_map, np, [&](const Quad_mesh& m) {
-    Bimonotone_layout L = partition_bimonotone(m, o, traits).layout;
-    const std::size_t n = L.num_partitions();
-    return std::make_tuple(std::move(L.face_partition), std::move(L.edge_is_partition_boundary), n);
-  });
+  return partition_into_maps(g, face_partition_map, edge_is_partition_boundary_map, np,
+                             [&](const Quad_mesh& m) { return partition_bimonotone(m, o, traits).layout; });
 }
 
 }  // namespace quadpart

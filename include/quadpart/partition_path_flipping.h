@@ -166,7 +166,7 @@ Path_flipping_partition partition_path_flipping(const Quad_mesh& m, const Path_f
 //! Returns the number of patches; the layout is the one of the `Quad_mesh` overload on
 //! `make_quad_mesh(g, np).mesh`.
 //! \param np optional `vertex_point_map`
-//! 	hrows as the `Quad_mesh` overload; Invalid_input when `g` is not a valid quad mesh
+//! \throws as the `Quad_mesh` overload; Invalid_input when `g` is not a valid quad mesh
 template <typename FaceGraph, typename FacePatchMap, typename EdgeIsPatchBoundaryMap,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<!std::is_same<FaceGraph, Quad_mesh>::value>>
@@ -174,11 +174,8 @@ std::size_t partition_path_flipping(const FaceGraph& g, FacePatchMap face_patch_
                                     EdgeIsPatchBoundaryMap edge_is_patch_boundary_map,
                                     const Path_flipping_partition_options& o = {},
                                     const NamedParameters& np = parameters::default_values()) {
-  return partition_into_maps(g, face_patch_map, edge_is_patch_boundary_map, np, [&o](const Quad_mesh& m) {
-    Patch_layout L = partition_path_flipping(m, o).layout;
-    const std::size_t n = L.num_patches();
-    return std::make_tuple(std::move(L.face_patch), std::move(L.edge_is_patch_boundary), n);
-  });
+  return partition_into_maps(g, face_patch_map, edge_is_patch_boundary_map, np,
+                             [&o](const Quad_mesh& m) { return partition_path_flipping(m, o).layout; });
 }
 
 } // namespace quadpart

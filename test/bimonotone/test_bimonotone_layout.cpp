@@ -63,38 +63,38 @@ std::vector<index_t> faces_around(const Quad_topology& t, index_t v) {
 void check_partition_grids(const Quad_mesh& m, const Bimonotone_layout& L) {
   const Quad_topology& t = m.topology;
   std::size_t total = 0;
-  for (std::size_t p = 0; p < L.partitions.size(); ++p) {
-    const Bimonotone_partition& part = L.partitions[p];
+  for (std::size_t p = 0; p < L.patches.size(); ++p) {
+    const Bimonotone_partition& part = L.patches[p];
     BOOST_TEST_CONTEXT("partition " << p) {
       total += part.faces.size();
       std::set<std::pair<index_t, index_t>> cells;
-      std::vector<index_t> rmin(part.height, 1 << 30), rmax(part.height, -1), rn(part.height, 0);
-      std::vector<index_t> cmin(part.width, 1 << 30), cmax(part.width, -1), cn(part.width, 0);
+      std::vector<index_t> rmin(part.b, 1 << 30), rmax(part.b, -1), rn(part.b, 0);
+      std::vector<index_t> cmin(part.a, 1 << 30), cmax(part.a, -1), cn(part.a, 0);
       for (std::size_t k = 0; k < part.faces.size(); ++k) {
-        const index_t f = part.faces[k], i = part.face_i[k], j = part.face_j[k];
-        BOOST_TEST(L.face_partition[f] == static_cast<index_t>(p));
+        const index_t f = part.faces[k], i = L.face_i[f], j = L.face_j[f];
+        BOOST_TEST(L.face_patch[f] == static_cast<index_t>(p));
         BOOST_REQUIRE(i >= 0);
-        BOOST_REQUIRE(i < part.width);
+        BOOST_REQUIRE(i < part.a);
         BOOST_REQUIRE(j >= 0);
-        BOOST_REQUIRE(j < part.height);
+        BOOST_REQUIRE(j < part.b);
         BOOST_TEST(cells.emplace(j, i).second);
-        if (k > 0) BOOST_TEST((std::make_pair(part.face_j[k - 1], part.face_i[k - 1]) < std::make_pair(j, i)));
+        if (k > 0) BOOST_TEST((std::make_pair(L.face_j[part.faces[k - 1]], L.face_i[part.faces[k - 1]]) < std::make_pair(j, i)));
         rmin[j] = std::min(rmin[j], i); rmax[j] = std::max(rmax[j], i); ++rn[j];
         cmin[i] = std::min(cmin[i], j); cmax[i] = std::max(cmax[i], j); ++cn[i];
       }
-      for (index_t j = 0; j < part.height; ++j) BOOST_TEST(rn[j] == rmax[j] - rmin[j] + 1);
-      for (index_t i = 0; i < part.width; ++i) BOOST_TEST(cn[i] == cmax[i] - cmin[i] + 1);
+      for (index_t j = 0; j < part.b; ++j) BOOST_TEST(rn[j] == rmax[j] - rmin[j] + 1);
+      for (index_t i = 0; i < part.a; ++i) BOOST_TEST(cn[i] == cmax[i] - cmin[i] + 1);
     }
   }
   BOOST_TEST(total == std::size_t(t.num_faces()));
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (t.is_boundary_edge(e)) {
-      BOOST_TEST(L.edge_is_partition_boundary[e] == 1);
+      BOOST_TEST(L.edge_is_patch_boundary[e] == 1);
       continue;
     }
     const index_t h = t.edge_halfedge(e);
-    BOOST_TEST(L.edge_is_partition_boundary[e] ==
-               (L.face_partition[t.face(h)] != L.face_partition[t.face(t.twin(h))] ? 1 : 0));
+    BOOST_TEST(L.edge_is_patch_boundary[e] ==
+               (L.face_patch[t.face(h)] != L.face_patch[t.face(t.twin(h))] ? 1 : 0));
   }
 }
 
@@ -238,25 +238,25 @@ BOOST_AUTO_TEST_CASE(layout_of_rectangle_l_and_square) {
   feature[g.edge_between(g.face(1, 0), g.face(2, 0))] = 1;  // on a partition boundary
   Bimonotone_layout L = make_bimonotone_layout(g.m, label, feature);
   BOOST_TEST(L.checks.all());
-  BOOST_REQUIRE(L.num_partitions() == 3u);
+  BOOST_REQUIRE(L.num_patches() == 3u);
   // Numbered by smallest face: A (face 0), B (face 2), C (face 9).
-  BOOST_TEST(L.face_partition[g.face(0, 0)] == 0);
-  BOOST_TEST(L.face_partition[g.face(2, 0)] == 1);
-  BOOST_TEST(L.face_partition[g.face(3, 1)] == 2);
-  BOOST_TEST(L.partitions[0].width == 2);
-  BOOST_TEST(L.partitions[0].height == 4);
-  BOOST_TEST(L.partitions[1].width == 4);
-  BOOST_TEST(L.partitions[1].height == 4);
-  BOOST_TEST(L.partitions[1].faces.size() == 7u);
-  BOOST_TEST(L.partitions[2].width == 3);
-  BOOST_TEST(L.partitions[2].height == 3);
-  BOOST_TEST(L.partitions[2].faces.front() == g.face(3, 1));
-  for (const auto& p : L.partitions) {
+  BOOST_TEST(L.face_patch[g.face(0, 0)] == 0);
+  BOOST_TEST(L.face_patch[g.face(2, 0)] == 1);
+  BOOST_TEST(L.face_patch[g.face(3, 1)] == 2);
+  BOOST_TEST(L.patches[0].a == 2);
+  BOOST_TEST(L.patches[0].b == 4);
+  BOOST_TEST(L.patches[1].a == 4);
+  BOOST_TEST(L.patches[1].b == 4);
+  BOOST_TEST(L.patches[1].faces.size() == 7u);
+  BOOST_TEST(L.patches[2].a == 3);
+  BOOST_TEST(L.patches[2].b == 3);
+  BOOST_TEST(L.patches[2].faces.front() == g.face(3, 1));
+  for (const auto& p : L.patches) {
     BOOST_TEST(p.component == 0);
     BOOST_TEST(!p.planar);
   }
   std::size_t boundary = 0;
-  for (auto b : L.edge_is_partition_boundary) boundary += b;
+  for (auto b : L.edge_is_patch_boundary) boundary += b;
   BOOST_TEST(boundary == 20u + 4u + 3u + 3u);  // mesh boundary + A|B + B|C
   BOOST_TEST((L.edge_is_feature == feature));
   check_partition_grids(g.m, L);
@@ -264,8 +264,8 @@ BOOST_AUTO_TEST_CASE(layout_of_rectangle_l_and_square) {
   // The same labelling with other label values gives the same layout.
   for (auto& l : label) l = 100 - l;
   Bimonotone_layout L2 = make_bimonotone_layout(g.m, label, feature);
-  BOOST_TEST((L2.face_partition == L.face_partition));
-  for (std::size_t p = 0; p < 3; ++p) BOOST_TEST((L2.partitions[p].faces == L.partitions[p].faces));
+  BOOST_TEST((L2.face_patch == L.face_patch));
+  for (std::size_t p = 0; p < 3; ++p) BOOST_TEST((L2.patches[p].faces == L.patches[p].faces));
 
   // A feature edge inside C.
   feature[g.edge_between(g.face(4, 2), g.face(5, 2))] = 1;
@@ -283,18 +283,18 @@ BOOST_AUTO_TEST_CASE(layout_checks_report_failures_without_throwing) {
   Bimonotone_layout L = make_bimonotone_layout(g.m, label, none);
   BOOST_TEST(!L.checks.bimonotone);
   BOOST_TEST(L.checks.no_interior_extraordinary_vertex);
-  BOOST_TEST(L.num_partitions() == 2u);
+  BOOST_TEST(L.num_patches() == 2u);
   // One label on two separate pieces: one partition, not bi-monotone; its unreached faces
   // come last with null grid indices.
   std::vector<index_t> split(25, 0);
   for (int j = 0; j < 5; ++j) split[g.face(2, j)] = 1;
   Bimonotone_layout S = make_bimonotone_layout(g.m, split, none);
-  BOOST_TEST(S.num_partitions() == 2u);
+  BOOST_TEST(S.num_patches() == 2u);
   BOOST_TEST(!S.checks.bimonotone);
-  BOOST_TEST(S.partitions[0].faces.size() == 20u);
-  BOOST_TEST(S.partitions[0].face_i.back() == null_index);
-  BOOST_TEST(S.partitions[1].width == 1);
-  BOOST_TEST(S.partitions[1].height == 5);
+  BOOST_TEST(S.patches[0].faces.size() == 20u);
+  BOOST_TEST(S.face_i[S.patches[0].faces.back()] == null_index);
+  BOOST_TEST(S.patches[1].a == 1);
+  BOOST_TEST(S.patches[1].b == 5);
   // Wrong sizes, negative labels.
   BOOST_CHECK_THROW(make_bimonotone_layout(g.m, std::vector<index_t>(24, 0), none), Invalid_parameter);
   BOOST_CHECK_THROW(make_bimonotone_layout(g.m, label, std::vector<std::uint8_t>(3, 0)), Invalid_parameter);
@@ -310,16 +310,16 @@ BOOST_AUTO_TEST_CASE(box_sides_and_whole_box) {
   for (index_t f = 0; f < t.num_faces(); ++f) side[f] = f / 9;
   Bimonotone_layout L = make_bimonotone_layout(box, side, std::vector<std::uint8_t>(t.num_edges(), 0));
   BOOST_TEST(L.checks.all());
-  BOOST_REQUIRE(L.num_partitions() == 6u);
-  for (const auto& p : L.partitions) {
-    BOOST_TEST(p.width == 3);
-    BOOST_TEST(p.height == 3);
+  BOOST_REQUIRE(L.num_patches() == 6u);
+  for (const auto& p : L.patches) {
+    BOOST_TEST(p.a == 3);
+    BOOST_TEST(p.b == 3);
   }
   check_partition_grids(box, L);
   // Everything in one partition: no disk, and every corner inside.
   Bimonotone_layout W = make_bimonotone_layout(box, std::vector<index_t>(t.num_faces(), 4),
                                                std::vector<std::uint8_t>(t.num_edges(), 0));
-  BOOST_TEST(W.num_partitions() == 1u);
+  BOOST_TEST(W.num_patches() == 1u);
   BOOST_TEST(!W.checks.bimonotone);
   BOOST_TEST(!W.checks.no_interior_extraordinary_vertex);
 }

@@ -28,10 +28,10 @@ void check_result(const Quad_mesh& m, const Bimonotone_partitioning& r) {
   BOOST_TEST(r.layout.checks.all());
   // Every face in exactly one partition, listed there.
   std::vector<int> seen(t.num_faces(), 0);
-  for (std::size_t p = 0; p < r.layout.partitions.size(); ++p)
-    for (index_t f : r.layout.partitions[p].faces) {
+  for (std::size_t p = 0; p < r.layout.patches.size(); ++p)
+    for (index_t f : r.layout.patches[p].faces) {
       ++seen[f];
-      BOOST_TEST(r.layout.face_partition[f] == static_cast<index_t>(p));
+      BOOST_TEST(r.layout.face_patch[f] == static_cast<index_t>(p));
     }
   bool once = true;
   for (int s : seen) once = once && s == 1;
@@ -42,17 +42,17 @@ void check_result(const Quad_mesh& m, const Bimonotone_partitioning& r) {
     if (r.features.edge_is_feature[e] && !r.layout.edge_is_feature[e]) kept = false;
     if (!r.layout.edge_is_feature[e] || t.is_boundary_edge(e)) continue;
     const index_t h = t.edge_halfedge(e);
-    if (r.layout.face_partition[t.face(h)] == r.layout.face_partition[t.face(t.twin(h))]) inside = true;
+    if (r.layout.face_patch[t.face(h)] == r.layout.face_patch[t.face(t.twin(h))]) inside = true;
   }
   BOOST_TEST(!inside);
   BOOST_TEST(kept);
   // Each partition passes the check on its own; QRG partitions lie inside one EMG patch.
   Bimonotone_region_checker check(t);
   bool all = true;
-  for (const auto& p : r.layout.partitions) all = all && check(p.faces);
+  for (const auto& p : r.layout.patches) all = all && check(p.faces);
   BOOST_TEST(all);
   bool in_patch = true;
-  for (const auto& p : r.qrg_layout.partitions)
+  for (const auto& p : r.qrg_layout.patches)
     for (index_t f : p.faces) in_patch = in_patch && r.emg_layout.face_patch[f] == r.emg_layout.face_patch[p.faces[0]];
   BOOST_TEST(in_patch);
   // Stages in order.
@@ -62,13 +62,13 @@ void check_result(const Quad_mesh& m, const Bimonotone_partitioning& r) {
 }
 
 bool same(const Bimonotone_partitioning& a, const Bimonotone_partitioning& b) {
-  if (a.layout.face_partition != b.layout.face_partition || a.layout.edge_is_feature != b.layout.edge_is_feature ||
-      a.qrg_layout.face_partition != b.qrg_layout.face_partition || a.layout.num_partitions() != b.layout.num_partitions())
+  if (a.layout.face_patch != b.layout.face_patch || a.layout.edge_is_feature != b.layout.edge_is_feature ||
+      a.qrg_layout.face_patch != b.qrg_layout.face_patch || a.layout.num_patches() != b.layout.num_patches() ||
+      a.layout.face_i != b.layout.face_i || a.layout.face_j != b.layout.face_j || a.layout.face_frame != b.layout.face_frame)
     return false;
-  for (std::size_t p = 0; p < a.layout.num_partitions(); ++p) {
-    const auto &x = a.layout.partitions[p], &y = b.layout.partitions[p];
-    if (x.faces != y.faces || x.face_i != y.face_i || x.face_j != y.face_j || x.face_frame != y.face_frame ||
-        x.planar != y.planar)
+  for (std::size_t p = 0; p < a.layout.num_patches(); ++p) {
+    const auto &x = a.layout.patches[p], &y = b.layout.patches[p];
+    if (x.faces != y.faces || x.corners != y.corners || x.planar != y.planar)
       return false;
   }
   return true;
@@ -108,8 +108,8 @@ BOOST_AUTO_TEST_CASE(diagonal_ridge_splits_the_patch_in_two) {
       check_result(m, r);
       BOOST_TEST(r.emg_layout.num_patches() == 1u);
       BOOST_TEST(r.features.curves.size() == 1u);
-      BOOST_TEST(r.layout.num_partitions() == 2u);
-      for (const auto& p : r.layout.partitions) BOOST_TEST(p.faces.size() * 3 > std::size_t(n * n));
+      BOOST_TEST(r.layout.num_patches() == 2u);
+      for (const auto& p : r.layout.patches) BOOST_TEST(p.faces.size() * 3 > std::size_t(n * n));
       BOOST_TEST_MESSAGE("diagonal ridge " << n << "x" << n << ":" << stage_summary(r));
     }
   }
@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_CASE(every_real_mesh) {
       Bimonotone_partitioning again = partition_bimonotone(m, {});
       BOOST_TEST(same(r, again));
       std::size_t planar = 0;
-      for (const auto& p : r.layout.partitions) planar += p.planar ? 1 : 0;
+      for (const auto& p : r.layout.patches) planar += p.planar ? 1 : 0;
       BOOST_TEST_MESSAGE(rm.file << " (" << rm.faces << " faces): curves " << r.features.curves.size() << ","
                                  << stage_summary(r) << ", planar " << planar);
     }
@@ -142,14 +142,14 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(same_partitions_on_every_mesh_type, Mesh, quadpart
       auto part = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
       auto boundary = get(CGAL::dynamic_edge_property_t<int>(), mesh);
       std::size_t n = partition_bimonotone(mesh, part, boundary);
-      BOOST_TEST(n == reference.layout.num_partitions());
+      BOOST_TEST(n == reference.layout.num_patches());
       std::vector<index_t> ids;
       for (auto f : faces(mesh)) ids.push_back(static_cast<index_t>(get(part, f)));
-      BOOST_TEST(ids == reference.layout.face_partition);
+      BOOST_TEST(ids == reference.layout.face_patch);
       auto im = make_quad_mesh(mesh);
       bool agree = true;
       for (index_t e = 0; e < im.mesh.topology.num_edges(); ++e)
-        agree = agree && (get(boundary, im.edge(e, mesh)) != 0) == (reference.layout.edge_is_partition_boundary[e] != 0);
+        agree = agree && (get(boundary, im.edge(e, mesh)) != 0) == (reference.layout.edge_is_patch_boundary[e] != 0);
       BOOST_TEST(agree);
     }
   }
@@ -164,27 +164,27 @@ BOOST_AUTO_TEST_CASE(stage_switches_and_traits) {
   o.pci = false;
   Bimonotone_partitioning r = partition_bimonotone(m, o);
   BOOST_TEST(r.stages.size() == 2u);  // emg, qrg
-  BOOST_TEST(r.layout.num_partitions() == 1u);  // no curve: the whole patch
+  BOOST_TEST(r.layout.num_patches() == 1u);  // no curve: the whole patch
   BOOST_TEST(r.layout.checks.all());
-  BOOST_TEST(!r.layout.partitions[0].planar);
+  BOOST_TEST(!r.layout.patches[0].planar);
   // The literal ζ of the thesis formula (a traits swap) cannot grow the two triangles.
   Bimonotone_partition_options d;
   d.qrg.shape = 1.0, d.improvement.shape = 1.0;
   Bimonotone_partitioning lit =
       partition_bimonotone(m, d, Bimonotone_region_traits(Face_normal_mode::diagonals, Shape_value_denominator::thesis_formula));
   BOOST_TEST(lit.layout.checks.all());
-  BOOST_TEST(lit.qrg_layout.num_partitions() > 2u);
+  BOOST_TEST(lit.qrg_layout.num_patches() > 2u);
   // PCI then grows them back to the two sides of the ridge (the curve is a barrier).
-  BOOST_TEST(lit.layout.num_partitions() <= lit.qrg_layout.num_partitions());
-  BOOST_TEST(lit.layout.num_partitions() >= 2u);
+  BOOST_TEST(lit.layout.num_patches() <= lit.qrg_layout.num_patches());
+  BOOST_TEST(lit.layout.num_patches() >= 2u);
 }
 
 BOOST_AUTO_TEST_CASE(planar_flags_and_bad_options) {
   Quad_mesh box = make_quad_mesh(make_subdivided_box(4));
   Bimonotone_partitioning r = partition_bimonotone(box, {});
   check_result(box, r);
-  BOOST_TEST(r.layout.num_partitions() == 6u);  // the box sides: screened edges, flat sides
-  for (const auto& p : r.layout.partitions) BOOST_TEST(p.planar);
+  BOOST_TEST(r.layout.num_patches() == 6u);  // the box sides: screened edges, flat sides
+  for (const auto& p : r.layout.patches) BOOST_TEST(p.planar);
   Bimonotone_partition_options o;
   o.qrg.shape = -1;
   BOOST_CHECK_THROW(partition_bimonotone(box, o), Invalid_parameter);

@@ -84,11 +84,11 @@ void check_pci_result(const Pci_fixture& x, const Bimonotone_layout& in, const B
   BOOST_TEST(out.checks.no_feature_edge_inside);
   BOOST_TEST((out.edge_is_feature == in.edge_is_feature));
   std::size_t covered = 0;
-  for (std::size_t p = 0; p < out.partitions.size(); ++p) {
-    const Bimonotone_partition& part = out.partitions[p];
+  for (std::size_t p = 0; p < out.patches.size(); ++p) {
+    const Bimonotone_partition& part = out.patches[p];
     BOOST_TEST_CONTEXT("partition " << p << " (face " << part.faces.front() << ")") {
       BOOST_TEST(is_bimonotone_region(x.m, part.faces));
-      for (index_t f : part.faces) BOOST_TEST(out.face_partition[f] == index_t(p));
+      for (index_t f : part.faces) BOOST_TEST(out.face_patch[f] == index_t(p));
       covered += part.faces.size();
     }
   }
@@ -96,11 +96,11 @@ void check_pci_result(const Pci_fixture& x, const Bimonotone_layout& in, const B
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (!out.edge_is_feature[e] || t.is_boundary_edge(e)) continue;
     const index_t h = t.edge_halfedge(e);
-    BOOST_TEST(out.face_partition[t.face(h)] != out.face_partition[t.face(t.twin(h))], "feature edge " << e);
+    BOOST_TEST(out.face_patch[t.face(h)] != out.face_patch[t.face(t.twin(h))], "feature edge " << e);
   }
 }
 
-bool is_rectangle(const Bimonotone_partition& p) { return std::size_t(p.width) * p.height == p.faces.size(); }
+bool is_rectangle(const Bimonotone_partition& p) { return std::size_t(p.a) * p.b == p.faces.size(); }
 
 // Grid faces by their cell: make_open_grid puts face (i, j) at centroid (i + .5, j + .5).
 int cell_i(const Pci_fixture& x, index_t f) { return int(std::floor(centroid(x.m, f).x)); }
@@ -123,19 +123,19 @@ BOOST_AUTO_TEST_CASE(four_rectangles_become_one) {
   Pci_fixture x(make_open_grid(8, 6));
   const Bimonotone_layout in = x.layout([&](index_t f) { return (cell_i(x, f) >= 5) + 2 * (cell_j(x, f) >= 2); });
   BOOST_REQUIRE(in.checks.all());
-  BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
+  BOOST_REQUIRE_EQUAL(in.num_patches(), 4u);
   for (const Partition_configuration_options& o : {Partition_configuration_options{}, growth_only()}) {
     const Bimonotone_layout out = x.pci(in, o);
     check_pci_result(x, in, out);
-    BOOST_TEST(out.num_partitions() == 1u);
-    BOOST_TEST(out.partitions[0].width * out.partitions[0].height == 48);
-    BOOST_TEST(out.partitions[0].planar);
+    BOOST_TEST(out.num_patches() == 1u);
+    BOOST_TEST(out.patches[0].a * out.patches[0].b == 48);
+    BOOST_TEST(out.patches[0].planar);
   }
   // Without either step nothing changes.
   Partition_configuration_options none;
   none.merge_planar = false;
   none.grow = false;
-  BOOST_TEST(x.pci(in, none).num_partitions() == 4u);
+  BOOST_TEST(x.pci(in, none).num_patches() == 4u);
 }
 
 // Every face its own partition, on a bent grid (nothing planar): the first partition grown
@@ -145,11 +145,11 @@ BOOST_AUTO_TEST_CASE(one_face_partitions_disappear) {
   for (Vec3& p : soup.points) p.z = 0.2 * p.x * p.x + 0.1 * p.y * p.y;
   Pci_fixture x(soup);
   const Bimonotone_layout in = x.layout([](index_t f) { return f; });
-  BOOST_REQUIRE_EQUAL(in.num_partitions(), 35u);
+  BOOST_REQUIRE_EQUAL(in.num_patches(), 35u);
   const Bimonotone_layout out = x.pci(in);
   check_pci_result(x, in, out);
-  BOOST_TEST(out.num_partitions() == 1u);
-  BOOST_TEST(!out.partitions[0].planar);
+  BOOST_TEST(out.num_patches() == 1u);
+  BOOST_TEST(!out.patches[0].planar);
 }
 
 // A feature line along a whole grid line keeps two partitions, one per side.
@@ -158,13 +158,13 @@ BOOST_AUTO_TEST_CASE(feature_line_keeps_two) {
   x.feature_between([&](index_t f) { return cell_i(x, f) >= 3; });
   const Bimonotone_layout in = x.layout([&](index_t f) { return (cell_i(x, f) >= 3) + 2 * (cell_j(x, f) >= 4); });
   BOOST_REQUIRE(in.checks.all());
-  BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
+  BOOST_REQUIRE_EQUAL(in.num_patches(), 4u);
   for (const Partition_configuration_options& o : {Partition_configuration_options{}, growth_only()}) {
     const Bimonotone_layout out = x.pci(in, o);
     check_pci_result(x, in, out);
-    BOOST_TEST(out.num_partitions() == 2u);
+    BOOST_TEST(out.num_patches() == 2u);
     for (index_t f = 0; f < x.m.topology.num_faces(); ++f)
-      BOOST_TEST(out.face_partition[f] == out.face_partition[cell_i(x, f) >= 3 ? 3 : 0]);
+      BOOST_TEST(out.face_patch[f] == out.face_patch[cell_i(x, f) >= 3 ? 3 : 0]);
   }
 }
 
@@ -193,8 +193,8 @@ BOOST_AUTO_TEST_CASE(growth_never_crosses_a_feature_edge) {
       const Bimonotone_layout out = x.pci(in, o);
       BOOST_TEST_CONTEXT("P_beta " << shape << " merge " << merge) {
         check_pci_result(x, in, out);
-        BOOST_TEST(out.num_partitions() >= 2u);
-        BOOST_TEST(out.num_partitions() <= in.num_partitions());
+        BOOST_TEST(out.num_patches() >= 2u);
+        BOOST_TEST(out.num_patches() <= in.num_patches());
       }
     }
   }
@@ -222,10 +222,10 @@ BOOST_AUTO_TEST_CASE(no_extraordinary_vertex_inside_and_count_never_rises) {
         BOOST_TEST_CONTEXT(s.first << (input == 0 ? " EMG" : " QRG") << " P_beta " << shape) {
           check_pci_result(x, in, out);
           check_pci_result(x, in, split);
-          BOOST_TEST(out.num_partitions() <= in.num_partitions());
+          BOOST_TEST(out.num_patches() <= in.num_patches());
           BOOST_TEST_MESSAGE(s.first << (input == 0 ? " EMG " : " QRG ") << "P_beta " << shape << ": "
-                                     << in.num_partitions() << " -> " << out.num_partitions()
-                                     << " partitions (split policy: " << split.num_partitions() << ")");
+                                     << in.num_patches() << " -> " << out.num_patches()
+                                     << " partitions (split policy: " << split.num_patches() << ")");
         }
       }
     }
@@ -252,7 +252,7 @@ BOOST_AUTO_TEST_CASE(random_feature_edges) {
           const Bimonotone_layout out = x.pci(in, o);
           BOOST_TEST_CONTEXT("round " << round << " P_beta " << shape << " policy " << int(policy)) {
             check_pci_result(x, in, out);
-            if (policy == Pci_neighbour_policy::keep_whole) BOOST_TEST(out.num_partitions() <= in.num_partitions());
+            if (policy == Pci_neighbour_policy::keep_whole) BOOST_TEST(out.num_patches() <= in.num_patches());
           }
         }
     }
@@ -271,23 +271,23 @@ BOOST_AUTO_TEST_CASE(zero_shape_keeps_rectangles) {
     return (i >= 3) + (i >= 7) + 3 * ((j >= 4) + (j >= 6));
   });
   BOOST_REQUIRE(in.checks.all());
-  for (const Bimonotone_partition& p : in.partitions) BOOST_REQUIRE(is_rectangle(p));
+  for (const Bimonotone_partition& p : in.patches) BOOST_REQUIRE(is_rectangle(p));
   Partition_configuration_options o;
   o.shape = 0.0;
   const Bimonotone_layout out = x.pci(in, o);
   check_pci_result(x, in, out);
-  BOOST_TEST(out.num_partitions() < in.num_partitions());
-  for (const Bimonotone_partition& p : out.partitions) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
-  for (const Bimonotone_partition& p : out.partitions)
+  BOOST_TEST(out.num_patches() < in.num_patches());
+  for (const Bimonotone_partition& p : out.patches) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
+  for (const Bimonotone_partition& p : out.patches)
     if (p.faces.size() > 1) BOOST_TEST(!p.planar);
   // The same on the voxel shapes' EMG patches (rectangles), without the planar merge.
   for (const Polygon_soup& s : {make_l_shape(2), make_voxel_cross(1), make_subdivided_box(5)}) {
     Pci_fixture y(s);
     const Bimonotone_layout e = y.emg_layout();
-    for (const Bimonotone_partition& p : e.partitions) BOOST_REQUIRE(is_rectangle(p));
+    for (const Bimonotone_partition& p : e.patches) BOOST_REQUIRE(is_rectangle(p));
     const Bimonotone_layout r = y.pci(e, [] { Partition_configuration_options q = growth_only(); q.shape = 0; return q; }());
     check_pci_result(y, e, r);
-    for (const Bimonotone_partition& p : r.partitions) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
+    for (const Bimonotone_partition& p : r.patches) BOOST_TEST(is_rectangle(p), "partition of face " << p.faces.front());
   }
 }
 
@@ -309,14 +309,14 @@ BOOST_AUTO_TEST_CASE(planar_merge_on_a_box) {
     return index_t(4 * b + (c[(a + 1) % 3] > 0) + 2 * (c[(a + 2) % 3] > 0));
   });
   BOOST_REQUIRE(in.checks.all());
-  BOOST_REQUIRE_EQUAL(in.num_partitions(), 24u);
+  BOOST_REQUIRE_EQUAL(in.num_patches(), 24u);
   Partition_configuration_options merge_only;
   merge_only.grow = false;
   for (const Partition_configuration_options& o : {merge_only, Partition_configuration_options{}}) {
     const Bimonotone_layout out = x.pci(in, o);
     check_pci_result(x, in, out);
-    BOOST_TEST(out.num_partitions() == 6u);
-    for (const Bimonotone_partition& p : out.partitions) {
+    BOOST_TEST(out.num_patches() == 6u);
+    for (const Bimonotone_partition& p : out.patches) {
       BOOST_TEST(p.planar);
       BOOST_TEST(p.faces.size() == 16u);
       for (index_t f : p.faces) BOOST_TEST(box_face(f) == box_face(p.faces.front()));
@@ -325,8 +325,8 @@ BOOST_AUTO_TEST_CASE(planar_merge_on_a_box) {
   // With T_Γ0 = 0 nothing is planar ("smaller than"), so nothing merges.
   merge_only.planarity = 0;
   const Bimonotone_layout none = x.pci(in, merge_only);
-  BOOST_TEST(none.num_partitions() == 24u);
-  for (const Bimonotone_partition& p : none.partitions) BOOST_TEST(!p.planar);
+  BOOST_TEST(none.num_patches() == 24u);
+  for (const Bimonotone_partition& p : none.patches) BOOST_TEST(!p.planar);
 }
 
 // Same input, same parameters: identical labels, grids and flags.
@@ -334,13 +334,13 @@ BOOST_AUTO_TEST_CASE(deterministic) {
   Pci_fixture x(make_voxel_cross(2));
   const Bimonotone_layout in = x.qrg_layout();
   const Bimonotone_layout a = x.pci(in), b = x.pci(in);
-  BOOST_TEST((a.face_partition == b.face_partition));
-  BOOST_REQUIRE_EQUAL(a.num_partitions(), b.num_partitions());
-  for (std::size_t p = 0; p < a.partitions.size(); ++p) {
-    BOOST_TEST((a.partitions[p].faces == b.partitions[p].faces));
-    BOOST_TEST((a.partitions[p].face_i == b.partitions[p].face_i));
-    BOOST_TEST((a.partitions[p].face_j == b.partitions[p].face_j));
-    BOOST_TEST(a.partitions[p].planar == b.partitions[p].planar);
+  BOOST_TEST((a.face_patch == b.face_patch));
+  BOOST_REQUIRE_EQUAL(a.num_patches(), b.num_patches());
+  BOOST_TEST((a.face_i == b.face_i));
+  BOOST_TEST((a.face_j == b.face_j));
+  for (std::size_t p = 0; p < a.patches.size(); ++p) {
+    BOOST_TEST((a.patches[p].faces == b.patches[p].faces));
+    BOOST_TEST(a.patches[p].planar == b.patches[p].planar);
   }
 }
 
@@ -355,7 +355,7 @@ BOOST_AUTO_TEST_CASE(bad_arguments) {
   BOOST_CHECK_THROW(x.pci(in, o), Invalid_parameter);
   BOOST_CHECK_THROW(improve_partition_configuration(x.m, in, std::vector<double>(3), x.n), Invalid_parameter);
   Bimonotone_layout broken = in;
-  broken.partitions[0].face_i[0] = null_index;
+  broken.face_i[broken.patches[0].faces[0]] = null_index;
   BOOST_CHECK_THROW(x.pci(broken), Invalid_input);
 }
 
@@ -373,13 +373,13 @@ BOOST_AUTO_TEST_CASE(real_meshes) {
       const Bimonotone_layout out = improve_partition_configuration(m, r.layout, r.face_nonflatness, r.face_normals);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       BOOST_TEST(out.checks.all());
-      BOOST_TEST(out.num_partitions() <= r.layout.num_partitions());
+      BOOST_TEST(out.num_patches() <= r.layout.num_patches());
       BOOST_TEST((out.edge_is_feature == r.layout.edge_is_feature));
       std::size_t planar = 0;
-      for (const Bimonotone_partition& p : out.partitions) planar += p.planar;
+      for (const Bimonotone_partition& p : out.patches) planar += p.planar;
       BOOST_TEST_MESSAGE(rm.file << ": " << m.topology.num_faces() << " faces, EMG " << r.emg_layout.num_patches()
-                                 << ", QRG+screening " << r.layout.num_partitions() << ", PCI "
-                                 << out.num_partitions() << " partitions (" << planar << " planar), PCI " << ms
+                                 << ", QRG+screening " << r.layout.num_patches() << ", PCI "
+                                 << out.num_patches() << " partitions (" << planar << " planar), PCI " << ms
                                  << " ms");
     }
   }

@@ -67,7 +67,7 @@ struct Shape_grid {
 
 void check_valid(const Shape_grid& g, const Bimonotone_layout& out) {
   BOOST_TEST(out.checks.all());
-  for (const Bimonotone_partition& p : out.partitions) BOOST_TEST(is_bimonotone_region(g.m, p.faces));
+  for (const Bimonotone_partition& p : out.patches) BOOST_TEST(is_bimonotone_region(g.m, p.faces));
 }
 
 // Whether partition `a` and `b` of `L` could be one partition under the shape control
@@ -78,11 +78,11 @@ bool admissible_union(const Shape_grid& g, const Bimonotone_layout& L, index_t a
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (t.is_boundary_edge(e) || !L.edge_is_feature[e]) continue;
     const index_t h = t.edge_halfedge(e);
-    const index_t p = L.face_partition[t.face(h)], q = L.face_partition[t.face(t.twin(h))];
+    const index_t p = L.face_patch[t.face(h)], q = L.face_patch[t.face(t.twin(h))];
     if ((p == a && q == b) || (p == b && q == a)) return false;
   }
-  std::vector<index_t> u = L.partitions[a].faces;
-  u.insert(u.end(), L.partitions[b].faces.begin(), L.partitions[b].faces.end());
+  std::vector<index_t> u = L.patches[a].faces;
+  u.insert(u.end(), L.patches[b].faces.begin(), L.patches[b].faces.end());
   Bimonotone_region_checker ck(t);
   if (ck.check(u) != Bimonotone_region_defect::none) return false;
   std::vector<int> rows(std::size_t(ck.height()), 0), cols(std::size_t(ck.width()), 0);
@@ -132,24 +132,24 @@ BOOST_AUTO_TEST_CASE(larger_shape_gives_fewer_partitions) {
     const Shape_staircase g(bent);
     const Bimonotone_layout in = g.input();
     BOOST_REQUIRE(in.checks.all());
-    BOOST_REQUIRE_EQUAL(in.num_partitions(), 4u);
+    BOOST_REQUIRE_EQUAL(in.num_patches(), 4u);
     for (const auto& e : expected) {
       Partition_configuration_options o;
       o.shape = e.first;
       const Bimonotone_layout out = g.pci(in, o);
       BOOST_TEST_CONTEXT((bent ? "bent" : "flat") << " P_beta " << e.first) {
         check_valid(g, out);
-        BOOST_TEST(out.num_partitions() == e.second);
+        BOOST_TEST(out.num_patches() == e.second);
         // D never changes: it is fenced by feature edges.
-        const index_t d = out.face_partition[g.face(7, 5)];
-        BOOST_TEST(out.partitions[d].faces.size() == 12u);
+        const index_t d = out.face_patch[g.face(7, 5)];
+        BOOST_TEST(out.patches[d].faces.size() == 12u);
         // The lower steps are together exactly from ζ = 0.25 on.
-        BOOST_TEST((out.face_partition[g.face(0, 0)] == out.face_partition[g.face(0, 2)]) == (e.first >= 0.25));
-        BOOST_TEST((out.face_partition[g.face(0, 2)] == out.face_partition[g.face(0, 4)]) == (e.first >= 0.34));
+        BOOST_TEST((out.face_patch[g.face(0, 0)] == out.face_patch[g.face(0, 2)]) == (e.first >= 0.25));
+        BOOST_TEST((out.face_patch[g.face(0, 2)] == out.face_patch[g.face(0, 4)]) == (e.first >= 0.34));
       }
       if (!bent) {
         o.planar_merge_shape = Pci_merge_shape::bimonotone_only;
-        BOOST_TEST(g.pci(in, o).num_partitions() == 2u, "flat, shape control off, P_beta " << e.first);
+        BOOST_TEST(g.pci(in, o).num_patches() == 2u, "flat, shape control off, P_beta " << e.first);
       }
     }
   }
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(frozen_remnant_is_absorbed) {
   }
   const Bimonotone_layout in = g.layout([](int i, int j) { return j < 4 ? 0 : i == 0 ? 1 : 2; });
   BOOST_REQUIRE(in.checks.all());
-  BOOST_REQUIRE_EQUAL(in.num_partitions(), 3u);
+  BOOST_REQUIRE_EQUAL(in.num_patches(), 3u);
   const index_t remnant = g.face(0, 4), block = g.face(0, 0), top = g.face(1, 4);
   for (double shape : {0.0, 0.2}) {
     Partition_configuration_options o;
@@ -183,14 +183,14 @@ BOOST_AUTO_TEST_CASE(frozen_remnant_is_absorbed) {
     BOOST_TEST_CONTEXT("P_beta " << shape) {
       check_valid(g, off);
       check_valid(g, on);
-      BOOST_TEST(off.num_partitions() == 3u);
-      BOOST_TEST(off.partitions[off.face_partition[remnant]].faces.size() == 1u);
-      BOOST_TEST(admissible_union(g, off, off.face_partition[remnant], off.face_partition[block], shape) ==
+      BOOST_TEST(off.num_patches() == 3u);
+      BOOST_TEST(off.patches[off.face_patch[remnant]].faces.size() == 1u);
+      BOOST_TEST(admissible_union(g, off, off.face_patch[remnant], off.face_patch[block], shape) ==
                  (shape >= 0.2));
-      BOOST_TEST(on.num_partitions() == (shape >= 0.2 ? 2u : 3u));
-      BOOST_TEST((on.face_partition[remnant] == on.face_partition[block]) == (shape >= 0.2));
-      BOOST_TEST(on.face_partition[top] != on.face_partition[block]);
-      BOOST_TEST(on.partitions[on.face_partition[top]].faces.size() == 3u);
+      BOOST_TEST(on.num_patches() == (shape >= 0.2 ? 2u : 3u));
+      BOOST_TEST((on.face_patch[remnant] == on.face_patch[block]) == (shape >= 0.2));
+      BOOST_TEST(on.face_patch[top] != on.face_patch[block]);
+      BOOST_TEST(on.patches[on.face_patch[top]].faces.size() == 3u);
     }
   }
   Partition_configuration_options o;
@@ -198,8 +198,8 @@ BOOST_AUTO_TEST_CASE(frozen_remnant_is_absorbed) {
   o.absorption = Pci_absorption::off;
   const Bimonotone_layout grown = g.pci(in, o);
   check_valid(g, grown);
-  BOOST_TEST(grown.num_partitions() == 2u);
-  BOOST_TEST(grown.face_partition[top] == grown.face_partition[block]);
+  BOOST_TEST(grown.num_patches() == 2u);
+  BOOST_TEST(grown.face_patch[top] == grown.face_patch[block]);
 }
 
 // After PCI with absorption no two neighbours remain that would make one admissible
@@ -224,12 +224,12 @@ BOOST_AUTO_TEST_CASE(no_admissible_pair_remains) {
       BOOST_TEST_CONTEXT("round " << round << " P_beta " << shape) {
         check_valid(g, on);
         check_valid(g, off);
-        BOOST_TEST(on.num_partitions() <= off.num_partitions());
-        for (index_t a = 0; a < index_t(on.num_partitions()); ++a)
-          for (index_t b = a + 1; b < index_t(on.num_partitions()); ++b)
+        BOOST_TEST(on.num_patches() <= off.num_patches());
+        for (index_t a = 0; a < index_t(on.num_patches()); ++a)
+          for (index_t b = a + 1; b < index_t(on.num_patches()); ++b)
             BOOST_TEST(!admissible_union(g, on, a, b, shape), "partitions " << a << " and " << b);
-        for (index_t a = 0; a < index_t(off.num_partitions()); ++a)
-          for (index_t b = a + 1; b < index_t(off.num_partitions()); ++b) left_without += admissible_union(g, off, a, b, shape);
+        for (index_t a = 0; a < index_t(off.num_patches()); ++a)
+          for (index_t b = a + 1; b < index_t(off.num_patches()); ++b) left_without += admissible_union(g, off, a, b, shape);
       }
     }
   }
@@ -253,7 +253,7 @@ BOOST_AUTO_TEST_CASE(real_meshes_fall_with_shape) {
         o.qrg.shape = shape, o.improvement.shape = shape;
         const Bimonotone_partitioning r = partition_bimonotone(m, o);
         BOOST_TEST(r.layout.checks.all(), "P_beta " << shape);
-        count.push_back(r.layout.num_partitions());
+        count.push_back(r.layout.num_patches());
       }
       for (std::size_t k = 1; k < count.size(); ++k) BOOST_TEST(count[k] <= count[k - 1], "step " << k);
       BOOST_TEST(count.back() < count.front());

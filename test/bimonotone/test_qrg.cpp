@@ -52,9 +52,9 @@ struct Qrg_grid {
 void require_bimonotone(const Quad_mesh& m, const Bimonotone_layout& L) {
   BOOST_TEST(L.checks.all());
   std::size_t total = 0;
-  for (std::size_t p = 0; p < L.partitions.size(); ++p) {
-    BOOST_TEST_CONTEXT("partition " << p) { BOOST_TEST(is_bimonotone_region(m, L.partitions[p].faces)); }
-    total += L.partitions[p].faces.size();
+  for (std::size_t p = 0; p < L.patches.size(); ++p) {
+    BOOST_TEST_CONTEXT("partition " << p) { BOOST_TEST(is_bimonotone_region(m, L.patches[p].faces)); }
+    total += L.patches[p].faces.size();
   }
   BOOST_TEST(total == std::size_t(m.topology.num_faces()));
 }
@@ -77,10 +77,10 @@ BOOST_AUTO_TEST_CASE(patch_without_feature_is_one_partition) {
         o.chord_direction = dir;
         Bimonotone_layout L = g.qrg(o);
         require_bimonotone(g.m, L);
-        BOOST_REQUIRE(L.num_partitions() == 1u);
-        BOOST_TEST(L.partitions[0].width == size.first);
-        BOOST_TEST(L.partitions[0].height == size.second);
-        BOOST_TEST(L.partitions[0].faces.size() == std::size_t(size.first * size.second));
+        BOOST_REQUIRE(L.num_patches() == 1u);
+        BOOST_TEST(L.patches[0].a == size.first);
+        BOOST_TEST(L.patches[0].b == size.second);
+        BOOST_TEST(L.patches[0].faces.size() == std::size_t(size.first * size.second));
       }
   }
 }
@@ -93,23 +93,23 @@ BOOST_AUTO_TEST_CASE(feature_along_a_grid_line_gives_two_rectangles) {
     o.chord_direction = dir;
     Bimonotone_layout L = g.qrg(o);
     require_bimonotone(g.m, L);
-    BOOST_REQUIRE(L.num_partitions() == 2u);
-    for (const auto& p : L.partitions) {
-      BOOST_TEST(p.width == 8);
-      BOOST_TEST(p.height == 3);
+    BOOST_REQUIRE(L.num_patches() == 2u);
+    for (const auto& p : L.patches) {
+      BOOST_TEST(p.a == 8);
+      BOOST_TEST(p.b == 3);
     }
-    BOOST_TEST(L.face_partition[g.face(0, 0)] == 0);
-    BOOST_TEST(L.face_partition[g.face(7, 2)] == 0);
-    BOOST_TEST(L.face_partition[g.face(0, 3)] == 1);
+    BOOST_TEST(L.face_patch[g.face(0, 0)] == 0);
+    BOOST_TEST(L.face_patch[g.face(7, 2)] == 0);
+    BOOST_TEST(L.face_patch[g.face(0, 3)] == 1);
 
     Qrg_grid h(8, 6);
     h.feature_between([](int i, int) { return i < 5; });  // grid line i = 5
     Bimonotone_layout M = h.qrg(o);
     require_bimonotone(h.m, M);
-    BOOST_REQUIRE(M.num_partitions() == 2u);
-    BOOST_TEST(M.partitions[0].width == 5);
-    BOOST_TEST(M.partitions[1].width == 3);
-    BOOST_TEST(M.partitions[0].height == 6);
+    BOOST_REQUIRE(M.num_patches() == 2u);
+    BOOST_TEST(M.patches[0].a == 5);
+    BOOST_TEST(M.patches[1].a == 3);
+    BOOST_TEST(M.patches[0].b == 6);
   }
 }
 
@@ -127,16 +127,16 @@ BOOST_AUTO_TEST_CASE(diagonal_staircase_gives_two_bimonotone_partitions) {
   o.shape = 1.0;
   Bimonotone_layout L = g.qrg(o);
   require_bimonotone(g.m, L);
-  BOOST_REQUIRE(L.num_partitions() == 2u);
-  BOOST_TEST((face_set(L.partitions[0]) == upper));  // holds face 0
-  BOOST_TEST((face_set(L.partitions[1]) == lower));
+  BOOST_REQUIRE(L.num_patches() == 2u);
+  BOOST_TEST((face_set(L.patches[0]) == upper));  // holds face 0
+  BOOST_TEST((face_set(L.patches[1]) == lower));
   // The default P_β = 0.2 keeps shapes quad-like: more partitions, all bi-monotone, none
   // crossing the curve.
   Bimonotone_layout D = g.qrg();
   require_bimonotone(g.m, D);
-  BOOST_TEST(D.num_partitions() > 2u);
-  BOOST_TEST_MESSAGE("diagonal staircase 8x8: " << L.num_partitions() << " partitions at P_beta = 1, "
-                                                << D.num_partitions() << " at P_beta = 0.2");
+  BOOST_TEST(D.num_patches() > 2u);
+  BOOST_TEST_MESSAGE("diagonal staircase 8x8: " << L.num_patches() << " partitions at P_beta = 1, "
+                                                << D.num_patches() << " at P_beta = 0.2");
 }
 
 BOOST_AUTO_TEST_CASE(partition_count_non_increasing_in_shape) {
@@ -149,7 +149,7 @@ BOOST_AUTO_TEST_CASE(partition_count_non_increasing_in_shape) {
     o.shape = shape;
     Bimonotone_layout L = g.qrg(o);
     require_bimonotone(g.m, L);
-    counts.push_back(L.num_partitions());
+    counts.push_back(L.num_patches());
   }
   BOOST_TEST_MESSAGE("quarter circle in 16x16, P_beta 0, 0.2, 0.4, 0.6: " << counts[0] << ", " << counts[1] << ", "
                                                                          << counts[2] << ", " << counts[3]);
@@ -170,12 +170,12 @@ BOOST_AUTO_TEST_CASE(widened_bounds_hold_narrowed_bounds_break) {
   o.chord_direction = Qrg_chord_direction::along_i;
   Bimonotone_layout W = g.qrg(o);
   require_bimonotone(g.m, W);
-  BOOST_REQUIRE(W.num_partitions() == 2u);
-  BOOST_TEST(W.partitions[0].faces.size() == 14u);  // row 0 and [2, 5] x {1, 2}
+  BOOST_REQUIRE(W.num_patches() == 2u);
+  BOOST_TEST(W.patches[0].faces.size() == 14u);  // row 0 and [2, 5] x {1, 2}
   o.bounds = Qrg_bounds::narrow;
   Bimonotone_layout N = g.qrg(o);
   BOOST_TEST(!N.checks.bimonotone);
-  BOOST_TEST((check_bimonotone_region(g.m, N.partitions[0].faces) == Bimonotone_region_defect::column_not_one_segment));
+  BOOST_TEST((check_bimonotone_region(g.m, N.patches[0].faces) == Bimonotone_region_defect::column_not_one_segment));
 }
 
 BOOST_AUTO_TEST_CASE(random_features_always_bimonotone_with_widened_bounds) {
@@ -225,8 +225,8 @@ BOOST_AUTO_TEST_CASE(regions_stay_inside_their_emg_patch) {
   o.shape = 1.0;
   Bimonotone_layout L = grow_quadrivial_regions(box, emg, feature, o);
   require_bimonotone(box, L);
-  BOOST_TEST(L.num_partitions() > emg.num_patches());
-  for (const auto& p : L.partitions)
+  BOOST_TEST(L.num_patches() > emg.num_patches());
+  for (const auto& p : L.patches)
     for (index_t f : p.faces) BOOST_TEST(emg.face_patch[f] == emg.face_patch[p.faces.front()]);
 }
 
@@ -239,13 +239,11 @@ BOOST_AUTO_TEST_CASE(deterministic) {
     o.seed = 5;
     Bimonotone_layout a = g.qrg(o), b = g.qrg(o);
     require_bimonotone(g.m, a);
-    BOOST_TEST((a.face_partition == b.face_partition));
-    BOOST_REQUIRE(a.num_partitions() == b.num_partitions());
-    for (std::size_t p = 0; p < a.num_partitions(); ++p) {
-      BOOST_TEST((a.partitions[p].faces == b.partitions[p].faces));
-      BOOST_TEST((a.partitions[p].face_i == b.partitions[p].face_i));
-      BOOST_TEST((a.partitions[p].face_j == b.partitions[p].face_j));
-    }
+    BOOST_TEST((a.face_patch == b.face_patch));
+    BOOST_REQUIRE(a.num_patches() == b.num_patches());
+    BOOST_TEST((a.face_i == b.face_i));
+    BOOST_TEST((a.face_j == b.face_j));
+    for (std::size_t p = 0; p < a.num_patches(); ++p) BOOST_TEST((a.patches[p].faces == b.patches[p].faces));
   }
 }
 

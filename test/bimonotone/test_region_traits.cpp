@@ -155,20 +155,20 @@ BOOST_AUTO_TEST_CASE(second_model_changes_qrg) {
   Bimonotone_layout free = grow_quadrivial_regions(s.m, s.emg, s.feature, o, Free_shape_traits());
   BOOST_TEST(def.checks.all());
   BOOST_TEST(free.checks.all());
-  BOOST_TEST(free.num_partitions() == 2u);
-  BOOST_TEST(def.num_partitions() > 4u);
+  BOOST_TEST(free.num_patches() == 2u);
+  BOOST_TEST(def.num_patches() > 4u);
   // The literal ζ cannot grow a one-face poly-chord: at P_β = 1 the default model gives
   // the two triangles, the literal one more partitions.
   o.shape = 1.0;
   Bimonotone_layout one = grow_quadrivial_regions(s.m, s.emg, s.feature, o);
   Bimonotone_layout lit = grow_quadrivial_regions(s.m, s.emg, s.feature, o, Literal_traits());
-  BOOST_TEST(one.num_partitions() == 2u);
-  BOOST_TEST(lit.num_partitions() > 2u);
+  BOOST_TEST(one.num_patches() == 2u);
+  BOOST_TEST(lit.num_patches() > 2u);
   BOOST_TEST(lit.checks.all());
-  BOOST_TEST_MESSAGE("staircase 8x8 at P_beta 0.2: default " << def.num_partitions() << ", free shape "
-                                                             << free.num_partitions() << "; at P_beta 1: default "
-                                                             << one.num_partitions() << ", literal zeta "
-                                                             << lit.num_partitions());
+  BOOST_TEST_MESSAGE("staircase 8x8 at P_beta 0.2: default " << def.num_patches() << ", free shape "
+                                                             << free.num_patches() << "; at P_beta 1: default "
+                                                             << one.num_patches() << ", literal zeta "
+                                                             << lit.num_patches());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -3,8 +3,7 @@
 #ifndef QUADPART_TEST_COMMON_FINGERPRINT_H
 #define QUADPART_TEST_COMMON_FINGERPRINT_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
-#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 
 #include <cstdint>
@@ -36,10 +35,16 @@ public:
     }
     add(g.edge_on_graph), add(g.edge_path);
   }
-  void add(const quadpart::Patch_layout& L) { add(L.face_patch), add(L.edge_is_patch_boundary), add(L.face_i), add(L.face_j); }
-  void add(const quadpart::Bimonotone_layout& L) {
-    add(L.face_partition), add(L.edge_is_partition_boundary), add(L.edge_is_feature);
-    for (const quadpart::Bimonotone_partition& p : L.partitions) add_value(p.planar);
+  //! The values each kind of layout was fingerprinted with before the two became one
+  //! type (so that the recorded fingerprints still hold).
+  void add(const quadpart::Patch_layout& L) {
+    add(L.face_patch), add(L.edge_is_patch_boundary);
+    if (L.kind == quadpart::Layout_kind::quad_patches) {
+      add(L.face_i), add(L.face_j);
+      return;
+    }
+    add(L.edge_is_feature);
+    for (const quadpart::Patch& p : L.patches) add_value(p.planar);
   }
   std::uint64_t value() const { return h_; }
 

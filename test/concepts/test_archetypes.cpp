@@ -174,10 +174,10 @@ BOOST_AUTO_TEST_CASE(region_traits_archetype_partitions_like_the_model) {
     const Bimonotone_partitioning a =
         partition_bimonotone<Region_traits_archetype>(m, o, Region_traits_archetype(Bimonotone_region_traits(), &calls));
     const Bimonotone_partitioning b = partition_bimonotone(m, o);
-    BOOST_TEST(a.layout.num_partitions() > 1u);
-    BOOST_TEST(a.layout.face_partition == b.layout.face_partition);
-    BOOST_TEST(a.layout.edge_is_partition_boundary == b.layout.edge_is_partition_boundary);
-    BOOST_TEST(a.qrg_layout.face_partition == b.qrg_layout.face_partition);
+    BOOST_TEST(a.layout.num_patches() > 1u);
+    BOOST_TEST(a.layout.face_patch == b.layout.face_patch);
+    BOOST_TEST(a.layout.edge_is_patch_boundary == b.layout.edge_is_patch_boundary);
+    BOOST_TEST(a.qrg_layout.face_patch == b.qrg_layout.face_patch);
     BOOST_TEST(a.face_nonflatness == b.face_nonflatness);
   }
   // Every requirement of the page is really called by the pipeline.

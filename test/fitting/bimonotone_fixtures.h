@@ -5,7 +5,7 @@
 #ifndef QUADPART_TEST_BIMONOTONE_FIXTURES_H
 #define QUADPART_TEST_BIMONOTONE_FIXTURES_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_mesh.h>
@@ -50,8 +50,12 @@ inline Bimonotone_grid_case make_bimonotone_grid_case(int k, const std::function
   c.mesh = quadpart::make_quad_mesh(std::move(soup));
   const quadpart::Quad_topology& t = c.mesh.topology;
   quadpart::Bimonotone_layout& L = c.layout;
-  L.partitions.resize(3);
-  L.face_partition.assign(t.num_faces(), quadpart::null_index);
+  L.kind = quadpart::Layout_kind::bimonotone_partitions;
+  L.patches.resize(3);
+  L.face_patch.assign(t.num_faces(), quadpart::null_index);
+  L.face_i.assign(t.num_faces(), quadpart::null_index);
+  L.face_j.assign(t.num_faces(), quadpart::null_index);
+  L.face_frame.assign(t.num_faces(), 0);
   c.i0.assign(3, 1 << 30);
   c.j0.assign(3, 1 << 30);
   std::vector<int> i1(3, -1), j1(3, -1);
@@ -64,9 +68,9 @@ inline Bimonotone_grid_case make_bimonotone_grid_case(int k, const std::function
       j1[p] = std::max(j1[p], j);
     }
   for (int p = 0; p < 3; ++p) {
-    L.partitions[p].component = 0;
-    L.partitions[p].width = i1[p] - c.i0[p] + 1;
-    L.partitions[p].height = j1[p] - c.j0[p] + 1;
+    L.patches[p].component = 0;
+    L.patches[p].a = i1[p] - c.i0[p] + 1;
+    L.patches[p].b = j1[p] - c.j0[p] + 1;
   }
   // Find each face's cell from its corners: corner (i, j) followed by (i + 1, j).
   for (index_t f = 0; f < t.num_faces(); ++f) {
@@ -82,36 +86,25 @@ inline Bimonotone_grid_case make_bimonotone_grid_case(int k, const std::function
     }
     if (frame < 0) throw std::logic_error("bimonotone fixture: face without a bottom edge");
     const int p = pattern_partition(best_i, best_j, k);
-    L.face_partition[f] = p;
-    quadpart::Bimonotone_partition& P = L.partitions[p];
+    L.face_patch[f] = p;
+    quadpart::Bimonotone_partition& P = L.patches[p];
     P.faces.push_back(f);
-    P.face_i.push_back(best_i - c.i0[p]);
-    P.face_j.push_back(best_j - c.j0[p]);
-    P.face_frame.push_back(static_cast<std::uint8_t>(frame));
+    L.face_i[f] = best_i - c.i0[p];
+    L.face_j[f] = best_j - c.j0[p];
+    L.face_frame[f] = static_cast<std::uint8_t>(frame);
   }
-  // faces sorted by (j, i), as bimonotone_layout.h says
-  for (quadpart::Bimonotone_partition& P : L.partitions) {
-    std::vector<std::size_t> order(P.faces.size());
-    for (std::size_t q = 0; q < order.size(); ++q) order[q] = q;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return std::make_pair(P.face_j[a], P.face_i[a]) < std::make_pair(P.face_j[b], P.face_i[b]);
+  // faces sorted by (j, i), as layout/region_layout.h says
+  for (quadpart::Bimonotone_partition& P : L.patches)
+    std::sort(P.faces.begin(), P.faces.end(), [&](index_t a, index_t b) {
+      return std::make_pair(L.face_j[a], L.face_i[a]) < std::make_pair(L.face_j[b], L.face_i[b]);
     });
-    quadpart::Bimonotone_partition Q = P;
-    for (std::size_t q = 0; q < order.size(); ++q) {
-      Q.faces[q] = P.faces[order[q]];
-      Q.face_i[q] = P.face_i[order[q]];
-      Q.face_j[q] = P.face_j[order[q]];
-      Q.face_frame[q] = P.face_frame[order[q]];
-    }
-    P = Q;
-  }
-  L.edge_is_partition_boundary.assign(t.num_edges(), 0);
+  L.edge_is_patch_boundary.assign(t.num_edges(), 0);
   L.edge_is_feature.assign(t.num_edges(), 0);
   for (index_t e = 0; e < t.num_edges(); ++e) {
     const index_t h = t.edge_halfedge(e);
     const index_t f0 = t.face(h), f1 = t.face(t.twin(h));
-    L.edge_is_partition_boundary[e] = f0 == quadpart::null_index || f1 == quadpart::null_index ||
-                                      L.face_partition[f0] != L.face_partition[f1];
+    L.edge_is_patch_boundary[e] = f0 == quadpart::null_index || f1 == quadpart::null_index ||
+                                      L.face_patch[f0] != L.face_patch[f1];
   }
   return c;
 }

@@ -166,13 +166,13 @@ void check_trims(const TopoDS_Shape& shape, const Partition_surfaces& r, const B
       }
       return in;
     };
-    const Bimonotone_partition& P = c.layout.partitions[best];
-    const double su = r.surfaces[best].u_max() / P.width, sv = r.surfaces[best].v_max() / P.height;
-    std::vector<char> cell(static_cast<std::size_t>(P.width) * P.height, 0);
-    for (std::size_t q = 0; q < P.faces.size(); ++q) cell[P.face_j[q] * P.width + P.face_i[q]] = 1;
+    const Bimonotone_partition& P = c.layout.patches[best];
+    const double su = r.surfaces[best].u_max() / P.a, sv = r.surfaces[best].v_max() / P.b;
+    std::vector<char> cell(static_cast<std::size_t>(P.a) * P.b, 0);
+    for (index_t f : P.faces) cell[c.layout.face_j[f] * P.a + c.layout.face_i[f]] = 1;
     int wrong = 0;
-    for (int j = 0; j < P.height; ++j)
-      for (int i = 0; i < P.width; ++i) wrong += inside((i + 0.5) * su, (j + 0.5) * sv) != (cell[j * P.width + i] != 0);
+    for (int j = 0; j < P.b; ++j)
+      for (int i = 0; i < P.a; ++i) wrong += inside((i + 0.5) * su, (j + 0.5) * sv) != (cell[j * P.a + i] != 0);
     BOOST_TEST(wrong == 0);
     ++classified;
   }

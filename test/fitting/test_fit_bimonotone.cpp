@@ -49,20 +49,20 @@ BOOST_AUTO_TEST_SUITE(bimonotone_partitions)
 
 BOOST_AUTO_TEST_CASE(fixture_partitions_are_bimonotone) {
   Bimonotone_grid_case c = plane_case(1);
-  BOOST_TEST_REQUIRE(c.layout.partitions.size() == 3u);
-  BOOST_TEST(c.layout.partitions[0].faces.size() == 4u * 9 + 8 * 3);
-  BOOST_TEST(c.layout.partitions[1].faces.size() == 2u * 8 + 2 * 6 + 2 * 4);
-  BOOST_TEST(c.layout.partitions[2].faces.size() == 2u * 2 + 2 * 4);
-  for (const Bimonotone_partition& P : c.layout.partitions) {  // every row and column one segment
-    std::vector<int> lo_r(P.height, 1 << 20), hi_r(P.height, -1), n_r(P.height, 0);
-    std::vector<int> lo_c(P.width, 1 << 20), hi_c(P.width, -1), n_c(P.width, 0);
+  BOOST_TEST_REQUIRE(c.layout.patches.size() == 3u);
+  BOOST_TEST(c.layout.patches[0].faces.size() == 4u * 9 + 8 * 3);
+  BOOST_TEST(c.layout.patches[1].faces.size() == 2u * 8 + 2 * 6 + 2 * 4);
+  BOOST_TEST(c.layout.patches[2].faces.size() == 2u * 2 + 2 * 4);
+  for (const Bimonotone_partition& P : c.layout.patches) {  // every row and column one segment
+    std::vector<int> lo_r(P.b, 1 << 20), hi_r(P.b, -1), n_r(P.b, 0);
+    std::vector<int> lo_c(P.a, 1 << 20), hi_c(P.a, -1), n_c(P.a, 0);
     for (std::size_t q = 0; q < P.faces.size(); ++q) {
-      const int i = P.face_i[q], j = P.face_j[q];
+      const int i = c.layout.face_i[P.faces[q]], j = c.layout.face_j[P.faces[q]];
       lo_r[j] = std::min(lo_r[j], i), hi_r[j] = std::max(hi_r[j], i), ++n_r[j];
       lo_c[i] = std::min(lo_c[i], j), hi_c[i] = std::max(hi_c[i], j), ++n_c[i];
     }
-    for (int j = 0; j < P.height; ++j) BOOST_TEST(n_r[j] == hi_r[j] - lo_r[j] + 1);
-    for (int i = 0; i < P.width; ++i) BOOST_TEST(n_c[i] == hi_c[i] - lo_c[i] + 1);
+    for (int j = 0; j < P.b; ++j) BOOST_TEST(n_r[j] == hi_r[j] - lo_r[j] + 1);
+    for (int i = 0; i < P.a; ++i) BOOST_TEST(n_c[i] == hi_c[i] - lo_c[i] + 1);
   }
 }
 
@@ -82,9 +82,9 @@ BOOST_AUTO_TEST_CASE(a_plane_is_reproduced) {
     // the thin-plate energy vanishes on a plane: the parameterisation is reproduced too
     const Partition_fit& f = r.partitions[p];
     for (std::size_t k = 0; k < f.vertices.size(); ++k) {
-      const Bimonotone_partition& P = c.layout.partitions[p];
+      const Bimonotone_partition& P = c.layout.patches[p];
       const Bspline_surface& s = r.surfaces[p];
-      const Vec3 at = s.evaluate(f.grid_i[k] * s.u_max() / P.width, f.grid_j[k] * s.v_max() / P.height);
+      const Vec3 at = s.evaluate(f.grid_i[k] * s.u_max() / P.a, f.grid_j[k] * s.v_max() / P.b);
       BOOST_TEST(norm(at - c.mesh.points[f.vertices[k]]) <= 1e-12 * diag);
     }
   }
@@ -123,10 +123,10 @@ BOOST_AUTO_TEST_CASE(trims_pass_through_the_boundary_grid_points) {
   Partition_surfaces r = fit_bimonotone_partitions(c.mesh, c.layout);
   const Quad_topology& t = c.mesh.topology;
   for (std::size_t p = 0; p < 3; ++p) {
-    const Bimonotone_partition& P = c.layout.partitions[p];
+    const Bimonotone_partition& P = c.layout.patches[p];
     const Trim_curve& trim = r.trims[p];
     const Bspline_surface& s = r.surfaces[p];
-    const double su = s.u_max() / P.width, sv = s.v_max() / P.height;
+    const double su = s.u_max() / P.a, sv = s.v_max() / P.b;
     BOOST_TEST_REQUIRE(trim.points.size() == trim.vertices.size());
     BOOST_TEST(trim.points.front().u == trim.points.back().u);
     BOOST_TEST(trim.points.front().v == trim.points.back().v);
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(trims_pass_through_the_boundary_grid_points) {
     for (index_t f : P.faces)
       for (int k = 0; k < 4; ++k) {
         const index_t h = t.face_halfedge(f, k), o = t.face(t.twin(h));
-        if (o == null_index || c.layout.face_partition[o] != static_cast<index_t>(p)) {
+        if (o == null_index || c.layout.face_patch[o] != static_cast<index_t>(p)) {
           boundary.insert(t.origin(h));
           boundary.insert(t.target(h));
         }
@@ -150,11 +150,11 @@ BOOST_AUTO_TEST_CASE(trims_pass_through_the_boundary_grid_points) {
     }
     // counter-clockwise, enclosing exactly the partition's cells
     BOOST_TEST(std::abs(area(trim) / (su * sv) - static_cast<double>(P.faces.size())) < 1e-9);
-    std::vector<char> cell(static_cast<std::size_t>(P.width) * P.height, 0);
-    for (std::size_t q = 0; q < P.faces.size(); ++q) cell[P.face_j[q] * P.width + P.face_i[q]] = 1;
-    for (int j = 0; j < P.height; ++j)
-      for (int i = 0; i < P.width; ++i)
-        BOOST_TEST(inside_trim(trim, (i + 0.5) * su, (j + 0.5) * sv) == (cell[j * P.width + i] != 0));
+    std::vector<char> cell(static_cast<std::size_t>(P.a) * P.b, 0);
+    for (index_t f : P.faces) cell[c.layout.face_j[f] * P.a + c.layout.face_i[f]] = 1;
+    for (int j = 0; j < P.b; ++j)
+      for (int i = 0; i < P.a; ++i)
+        BOOST_TEST(inside_trim(trim, (i + 0.5) * su, (j + 0.5) * sv) == (cell[j * P.a + i] != 0));
   }
 }
 
@@ -193,10 +193,10 @@ BOOST_AUTO_TEST_CASE(deterministic_and_checked) {
   o.parameter_corrections = -1;
   BOOST_CHECK_THROW(fit_bimonotone_partitions(c.mesh, c.layout, o), Invalid_parameter);
   Bimonotone_layout bad = c.layout;
-  bad.partitions[1].face_i[0] += 1;  // a face moved to another cell: its vertices disagree
+  bad.face_i[bad.patches[1].faces[0]] += 1;  // a face moved to another cell: its vertices disagree
   BOOST_CHECK_THROW(fit_bimonotone_partitions(c.mesh, bad, {}), Invalid_input);
   bad = c.layout;
-  bad.face_partition[c.layout.partitions[2].faces[0]] = 0;
+  bad.face_patch[c.layout.patches[2].faces[0]] = 0;
   BOOST_CHECK_THROW(fit_bimonotone_partitions(c.mesh, bad, {}), Invalid_input);
 }
 

@@ -49,7 +49,7 @@ void run(const std::uint8_t* data, std::size_t size) {
   if (pipeline == "bimonotone") {
     Bimonotone_partitioning r = partition_bimonotone(m, Bimonotone_partition_options{});
     const Bimonotone_layout& L = r.layout;
-    check_face_ids(L.face_partition, m.topology.num_faces(), L.num_partitions());
+    check_face_ids(L.face_patch, m.topology.num_faces(), L.num_patches());
     if (fit && L.checks.all()) {
       Partition_surfaces s = fit_bimonotone_partitions(m, L, Bimonotone_fit_options{});
       write_iges(iges, s.surfaces, s.trims);

@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(pipelines_and_fitting_do_not_depend_on_a_power_of_two) {
       BOOST_TEST(partition_cut_and_merge(s, co).layout.face_patch == cm.layout.face_patch,
                  boost::test_tools::per_element());
       const Bimonotone_partitioning bms = partition_bimonotone(s, {});
-      BOOST_TEST(bms.layout.face_partition == bm.layout.face_partition, boost::test_tools::per_element());
+      BOOST_TEST(bms.layout.face_patch == bm.layout.face_patch, boost::test_tools::per_element());
 
       const Patch_surfaces fs = fit_bspline_patches(s, pfs.layout);
       BOOST_REQUIRE(fs.surfaces.size() == fit.surfaces.size());

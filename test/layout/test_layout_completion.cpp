@@ -146,7 +146,7 @@ std::vector<Pipeline_run> six_pipelines(bool with_enum = true) {
   p.push_back({"bimonotone", [](const Quad_mesh& m, bool& ok) {
                  Bimonotone_partitioning r = partition_bimonotone(m, Bimonotone_partition_options{});
                  ok = r.layout.checks.all();
-                 return r.layout.face_partition;
+                 return r.layout.face_patch;
                }});
   return p;
 }

@@ -124,12 +124,12 @@ BOOST_AUTO_TEST_CASE(layout_graph_of_the_shared_meshes) {
       continue;
     const Bimonotone_partitioning b = partition_bimonotone(m, {});
     const Layout_graph g =
-        compute_layout_graph(m.topology, b.layout.face_partition, b.layout.edge_is_partition_boundary, b.layout.num_partitions());
+        compute_layout_graph(m.topology, b.layout.face_patch, b.layout.edge_is_patch_boundary, b.layout.num_patches());
     BOOST_TEST_CONTEXT(rm.file << ", bimonotone") {
-      BOOST_TEST(lg_consistent(m.topology, g, b.layout.face_partition, b.layout.edge_is_partition_boundary) == "");
+      BOOST_TEST(lg_consistent(m.topology, g, b.layout.face_patch, b.layout.edge_is_patch_boundary) == "");
       if (b.layout.checks.all())
         BOOST_TEST(static_cast<long>(g.num_nodes()) - static_cast<long>(g.num_chains()) +
-                       static_cast<long>(b.layout.num_partitions()) == r.euler_characteristic);
+                       static_cast<long>(b.layout.num_patches()) == r.euler_characteristic);
     }
   }
 }

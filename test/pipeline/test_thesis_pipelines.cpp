@@ -195,7 +195,7 @@ BOOST_AUTO_TEST_CASE(keys_reach_their_stages) {
   BOOST_TEST(q.stage<6>().options.shape == 0.6);
   Fingerprint c, d;
   const Pipeline_state u = q.run(m), v = make_bimonotone_pipeline(bo).run(m);
-  c.add(u.bimonotone.layout), d.add(v.bimonotone.layout);
+  c.add(u.layout), d.add(v.layout);
   BOOST_TEST(c.value() == d.value());
 }
 

@@ -90,7 +90,7 @@
 #ifndef QUADPART_BIMONOTONE_IMPROVE_PARTITION_CONFIGURATION_H
 #define QUADPART_BIMONOTONE_IMPROVE_PARTITION_CONFIGURATION_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/bimonotone/bimonotone_region_traits.h>
 #include <quadpart/bimonotone/internal/pci_growth.h>
 #include <quadpart/bimonotone/internal/pci_partitions.h>
@@ -127,9 +127,9 @@ Bimonotone_layout improve_partition_configuration(const Quad_mesh& m, const Bimo
   static_assert(check_bimonotone_region_traits<Traits>(), "Traits must model BimonotoneRegionTraits");
   const Quad_topology& t = m.topology;
   const std::size_t nf = std::size_t(t.num_faces()), ne = std::size_t(t.num_edges());
-  if (qrg.face_partition.size() != nf)
+  if (qrg.face_patch.size() != nf)
     throw Invalid_parameter("improve_partition_configuration: the layout has " +
-                            std::to_string(qrg.face_partition.size()) + " faces, the mesh " + std::to_string(nf));
+                            std::to_string(qrg.face_patch.size()) + " faces, the mesh " + std::to_string(nf));
   if (qrg.edge_is_feature.size() != ne)
     throw Invalid_parameter("improve_partition_configuration: edge_is_feature has " +
                             std::to_string(qrg.edge_is_feature.size()) + " entries for " + std::to_string(ne) + " edges");
@@ -150,7 +150,7 @@ Bimonotone_layout improve_partition_configuration(const Quad_mesh& m, const Bimo
     if (o.absorption == Pci_absorption::whole_neighbours) merger.absorb();
   }
   Bimonotone_layout L = make_bimonotone_layout(m, s.part, qrg.edge_is_feature);
-  for (Bimonotone_partition& p : L.partitions) p.planar = traits.is_planar(face_normals, p.faces, o.planarity);
+  for (Bimonotone_partition& p : L.patches) p.planar = traits.is_planar(face_normals, p.faces, o.planarity);
   return L;
 }
 

@@ -25,8 +25,8 @@
 #ifndef QUADPART_BIMONOTONE_MAKE_BIMONOTONE_LAYOUT_H
 #define QUADPART_BIMONOTONE_MAKE_BIMONOTONE_LAYOUT_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
 #include <quadpart/exceptions.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/mesh/quad_topology.h>
 
 #include <algorithm>
@@ -264,9 +264,46 @@ inline bool is_bimonotone_region(const Quad_mesh& m, const std::vector<index_t>&
   return check_bimonotone_region(m, faces) == Bimonotone_region_defect::none;
 }
 
+namespace internal {
+
+//! Corner vertices of a developed partition: the grid points where its boundary turns,
+//! i.e. where one or three of the four surrounding cells belong to it, or two diagonal
+//! ones; sorted by grid point (j, then i). Faces not developed (i = null_index) are
+//! skipped.
+inline std::vector<index_t> partition_corners(const Quad_topology& t, const Patch_layout& L, const Patch& P) {
+  static constexpr int ci[4] = {0, 1, 1, 0}, cj[4] = {0, 0, 1, 1};
+  const std::int64_t row = std::int64_t(P.a) + 2;  // grid points (−1 … a) × (−1 … b), shifted by one
+  auto cell_key = [&](std::int64_t i, std::int64_t j) { return (j + 1) * row + (i + 1); };
+  std::vector<std::int64_t> cells;
+  std::vector<std::pair<std::int64_t, index_t>> points;  // (key of the grid point, vertex)
+  for (index_t f : P.faces) {
+    if (L.face_i[f] == null_index) continue;
+    const std::int64_t i = L.face_i[f], j = L.face_j[f];
+    cells.push_back(cell_key(i, j));
+    for (int c = 0; c < 4; ++c)
+      points.emplace_back(cell_key(i + ci[c], j + cj[c]), t.origin(t.face_halfedge(f, (L.face_frame[f] + c) % 4)));
+  }
+  std::sort(cells.begin(), cells.end());
+  // The vertex a grid point gets is that of the last face listed there (all agree in a
+  // bi-monotone partition).
+  std::stable_sort(points.begin(), points.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  auto in = [&](std::int64_t key) { return std::binary_search(cells.begin(), cells.end(), key); };
+  std::vector<index_t> corners;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k + 1 < points.size() && points[k + 1].first == points[k].first) continue;
+    const std::int64_t key = points[k].first;  // grid point (i, j): cells (i−1, j−1), (i, j−1), (i−1, j), (i, j)
+    const bool a = in(key - row - 1), b = in(key - row), c = in(key - 1), d = in(key);
+    const int n = a + b + c + d;
+    if (n == 1 || n == 3 || (n == 2 && a == d)) corners.push_back(points[k].second);
+  }
+  return corners;
+}
+
+} // namespace internal
+
 //! Develops each partition of a face labelling into its own grid (breadth-first from its
 //! smallest face with frame 0 across edges whose two faces have the same label, as
-//! layout/internal/develop_patch.h does for patches), fills `edge_is_partition_boundary`,
+//! layout/internal/develop_patch.h does for patches), fills `edge_is_patch_boundary`,
 //! copies `edge_is_feature`, and evaluates the checks.
 //!
 //! Partitions are renumbered by their smallest face (the label values only group faces);
@@ -278,25 +315,25 @@ inline bool is_bimonotone_region(const Quad_mesh& m, const std::vector<index_t>&
 //! development its breadth-first pass gave (faces not reached from its smallest face get
 //! `null_index` as i and j, and come last in `faces`).
 //! Never throws for a labelling that fails a check: the checks say so.
-//! \param face_partition one label ≥ 0 per face
+//! \param face_patch one label ≥ 0 per face
 //! \param edge_is_feature one flag per edge (Quad_topology edge ids)
 //! \throws Invalid_parameter for wrong array sizes or a negative label (naming the face)
-inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<index_t> face_partition,
+inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<index_t> face_patch,
                                                 std::vector<std::uint8_t> edge_is_feature) {
   const Quad_topology& t = m.topology;
   const index_t nf = t.num_faces(), ne = t.num_edges();
-  if (face_partition.size() != std::size_t(nf))
-    throw Invalid_parameter("make_bimonotone_layout: face_partition has " + std::to_string(face_partition.size()) +
+  if (face_patch.size() != std::size_t(nf))
+    throw Invalid_parameter("make_bimonotone_layout: face_patch has " + std::to_string(face_patch.size()) +
                             " entries for " + std::to_string(nf) + " faces");
   if (edge_is_feature.size() != std::size_t(ne))
     throw Invalid_parameter("make_bimonotone_layout: edge_is_feature has " + std::to_string(edge_is_feature.size()) +
                             " entries for " + std::to_string(ne) + " edges");
   std::vector<std::pair<index_t, index_t>> by_label(nf);
   for (index_t f = 0; f < nf; ++f) {
-    if (face_partition[f] < 0)
+    if (face_patch[f] < 0)
       throw Invalid_parameter("make_bimonotone_layout: face " + std::to_string(f) + " has the negative label " +
-                              std::to_string(face_partition[f]));
-    by_label[f] = {face_partition[f], f};
+                              std::to_string(face_patch[f]));
+    by_label[f] = {face_patch[f], f};
   }
   std::sort(by_label.begin(), by_label.end());
   // Groups in label order, each with its faces ascending; then ordered by smallest face.
@@ -310,8 +347,12 @@ inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<
             [&](std::size_t a, std::size_t b) { return by_label[begin[a]].second < by_label[begin[b]].second; });
 
   Bimonotone_layout L;
-  L.face_partition.assign(nf, null_index);
-  L.partitions.resize(groups.size());
+  L.kind = Layout_kind::bimonotone_partitions;
+  L.face_patch.assign(nf, null_index);
+  L.face_i.assign(nf, null_index);
+  L.face_j.assign(nf, null_index);
+  L.face_frame.assign(nf, 0);
+  L.patches.resize(groups.size());
   Bimonotone_region_checker checker(t);
   std::vector<index_t> faces;
   std::vector<std::tuple<index_t, index_t, index_t>> sorted;  // (j, i, face)
@@ -322,14 +363,14 @@ inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<
     const Bimonotone_region_defect d = checker.check(faces);
     if (d != Bimonotone_region_defect::none && d != Bimonotone_region_defect::interior_extraordinary_vertex)
       L.checks.bimonotone = false;
-    Bimonotone_partition& part = L.partitions[p];
+    Bimonotone_partition& part = L.patches[p];
     part.component = t.face_component(faces.front());
-    part.width = checker.width();
-    part.height = checker.height();
+    part.a = checker.width();
+    part.b = checker.height();
     sorted.clear();
     const index_t big = std::numeric_limits<index_t>::max();
     for (index_t f : faces) {
-      L.face_partition[f] = static_cast<index_t>(p);
+      L.face_patch[f] = static_cast<index_t>(p);
       if (checker.reached(f)) sorted.emplace_back(checker.face_j(f), checker.face_i(f), f);
       else sorted.emplace_back(big, big, f);
     }
@@ -337,23 +378,24 @@ inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<
     part.faces.reserve(sorted.size());
     for (const auto& s : sorted) {
       const index_t f = std::get<2>(s);
-      const bool r = checker.reached(f);
       part.faces.push_back(f);
-      part.face_i.push_back(r ? checker.face_i(f) : null_index);
-      part.face_j.push_back(r ? checker.face_j(f) : null_index);
-      part.face_frame.push_back(static_cast<std::uint8_t>(r ? checker.face_frame(f) : 0));
+      if (!checker.reached(f)) continue;
+      L.face_i[f] = checker.face_i(f);
+      L.face_j[f] = checker.face_j(f);
+      L.face_frame[f] = static_cast<std::uint8_t>(checker.face_frame(f));
     }
+    part.corners = internal::partition_corners(t, L, part);
   }
 
-  L.edge_is_partition_boundary.assign(ne, 0);
+  L.edge_is_patch_boundary.assign(ne, 0);
   for (index_t e = 0; e < ne; ++e) {
     if (t.is_boundary_edge(e)) {
-      L.edge_is_partition_boundary[e] = 1;
+      L.edge_is_patch_boundary[e] = 1;
       continue;
     }
     const index_t h = t.edge_halfedge(e);
-    const bool cut = L.face_partition[t.face(h)] != L.face_partition[t.face(t.twin(h))];
-    L.edge_is_partition_boundary[e] = cut ? 1 : 0;
+    const bool cut = L.face_patch[t.face(h)] != L.face_patch[t.face(t.twin(h))];
+    L.edge_is_patch_boundary[e] = cut ? 1 : 0;
     if (!cut && edge_is_feature[e]) L.checks.no_feature_edge_inside = false;
   }
   for (index_t v = 0; v < t.num_vertices(); ++v) {
@@ -365,14 +407,15 @@ inline Bimonotone_layout make_bimonotone_layout(const Quad_mesh& m, std::vector<
     do {
       const index_t g = t.face(o);
       if (g != null_index) {
-        if (part == null_index) part = L.face_partition[g];
-        else if (L.face_partition[g] != part) one = false;
+        if (part == null_index) part = L.face_patch[g];
+        else if (L.face_patch[g] != part) one = false;
       }
       o = t.rotate_ccw(o);
     } while (one && o != start);
     if (one) L.checks.no_interior_extraordinary_vertex = false;
   }
   L.edge_is_feature = std::move(edge_is_feature);
+  count_t_junctions(t, L);
   return L;
 }
 

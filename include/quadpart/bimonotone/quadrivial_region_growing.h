@@ -35,7 +35,7 @@
 #ifndef QUADPART_BIMONOTONE_QUADRIVIAL_REGION_GROWING_H
 #define QUADPART_BIMONOTONE_QUADRIVIAL_REGION_GROWING_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/bimonotone/bimonotone_region_traits.h>
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
 #include <quadpart/exceptions.h>

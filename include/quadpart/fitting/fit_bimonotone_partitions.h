@@ -7,11 +7,11 @@
 //! surface can be obtained. Finally, trimming curves are constructed …").
 //!
 //! - The four-sided surface: a uniform bicubic B-spline over the partition's bounding
-//!   grid rectangle [0, width] × [0, height] (`Bimonotone_partition`), mapped to the
+//!   grid rectangle [0, a] × [0, b] (`Bimonotone_partition`), mapped to the
 //!   surface domain [0, nu − 3] × [0, nv − 3]; the control grid follows `control_ratio`
 //!   (doc/decisions.md) like `approximate_patch`. Vertex v at grid point (i, j) (the face frame
-//!   convention of bimonotone/bimonotone_layout.h) starts at (u, v) = (i (nu − 3) /
-//!   width, j (nv − 3) / height).
+//!   convention of layout/region_layout.h) starts at (u, v) = (i (nu − 3) /
+//!   a, j (nv − 3) / b).
 //! - Least squares with a smoothing term: the control grid D minimises
 //!   Σ_p |S(u_p, v_p) − P_p|² + λ ∫∫ (|S_uu|² + 2 |S_uv|² + |S_vv|²) du dv
 //!   (the thin-plate bending energy of the surface over the whole rectangle). A bi-monotone
@@ -35,7 +35,7 @@
 #ifndef QUADPART_FITTING_FIT_BIMONOTONE_PARTITIONS_H
 #define QUADPART_FITTING_FIT_BIMONOTONE_PARTITIONS_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/approximate_patch.h>
 #include <quadpart/fitting/bspline_surface.h>
@@ -139,23 +139,25 @@ struct Developed_partition {
 inline Developed_partition develop_partition(const Quad_mesh& m, const Bimonotone_layout& layout, std::size_t p,
                                              std::vector<index_t>& slot) {
   const Quad_topology& t = m.topology;
-  const Bimonotone_partition& P = layout.partitions[p];
+  const Bimonotone_partition& P = layout.patches[p];
   const std::string name = "fit_bimonotone_partitions: partition " + std::to_string(p);
-  if (P.face_i.size() != P.faces.size() || P.face_j.size() != P.faces.size() || P.face_frame.size() != P.faces.size())
-    throw Invalid_input(name + ": face_i, face_j and face_frame must be parallel to faces");
-  if (P.faces.empty() || P.width < 1 || P.height < 1) throw Invalid_input(name + " is empty");
+  const std::size_t nf = static_cast<std::size_t>(t.num_faces());
+  if (layout.face_i.size() != nf || layout.face_j.size() != nf || layout.face_frame.size() != nf)
+    throw Invalid_input(name + ": the layout's face_i, face_j and face_frame must have one entry per face");
+  if (P.faces.empty() || P.a < 1 || P.b < 1) throw Invalid_input(name + " is empty");
   static const int dx[4] = {0, 1, 1, 0}, dy[4] = {0, 0, 1, 1};
   Developed_partition d;
   for (std::size_t k = 0; k < P.faces.size(); ++k) {
     const index_t f = P.faces[k];
     if (f < 0 || f >= t.num_faces()) throw Invalid_input(name + ": face " + std::to_string(f) + " is not a mesh face");
-    if (layout.face_partition.size() != static_cast<std::size_t>(t.num_faces()) || layout.face_partition[f] != static_cast<index_t>(p))
-      throw Invalid_input(name + ": face " + std::to_string(f) + " is not marked as this partition's in face_partition");
-    if (P.face_i[k] < 0 || P.face_i[k] >= P.width || P.face_j[k] < 0 || P.face_j[k] >= P.height || P.face_frame[k] > 3)
+    if (layout.face_patch.size() != static_cast<std::size_t>(t.num_faces()) || layout.face_patch[f] != static_cast<index_t>(p))
+      throw Invalid_input(name + ": face " + std::to_string(f) + " is not marked as this partition's in face_patch");
+    const index_t fi = layout.face_i[f], fj = layout.face_j[f];
+    if (fi < 0 || fi >= P.a || fj < 0 || fj >= P.b || layout.face_frame[f] > 3)
       throw Invalid_input(name + ": face " + std::to_string(f) + " has a cell or frame outside its grid");
     for (int c = 0; c < 4; ++c) {
-      const index_t v = t.face_vertex(f, (P.face_frame[k] + c) % 4);
-      const int i = static_cast<int>(P.face_i[k]) + dx[c], j = static_cast<int>(P.face_j[k]) + dy[c];
+      const index_t v = t.face_vertex(f, (layout.face_frame[f] + c) % 4);
+      const int i = static_cast<int>(fi) + dx[c], j = static_cast<int>(fj) + dy[c];
       if (slot[v] == null_index) {
         slot[v] = static_cast<index_t>(d.vertices.size());
         d.vertices.push_back(v);
@@ -181,10 +183,10 @@ inline std::vector<index_t> partition_boundary_loop(const Quad_mesh& m, const Bi
   const index_t pid = static_cast<index_t>(p);
   auto on_boundary = [&](index_t h) {
     const index_t o = t.face(t.twin(h));
-    return o == null_index || layout.face_partition[o] != pid;
+    return o == null_index || layout.face_patch[o] != pid;
   };
   std::vector<index_t> boundary;
-  for (index_t f : layout.partitions[p].faces)
+  for (index_t f : layout.patches[p].faces)
     for (int k = 0; k < 4; ++k)
       if (on_boundary(t.face_halfedge(f, k))) boundary.push_back(t.face_halfedge(f, k));
   if (boundary.empty()) throw Invalid_input("fit_bimonotone_partitions: partition " + std::to_string(p) + " has no boundary");
@@ -298,8 +300,8 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
     throw Invalid_parameter("fit_bimonotone_partitions: parameter_corrections must be >= 0");
   if (options.subdivision < 2) throw Invalid_parameter("fit_bimonotone_partitions: subdivision must be >= 2");
   const Quad_topology& t = mesh.topology;
-  if (layout.face_partition.size() != static_cast<std::size_t>(t.num_faces()))
-    throw Invalid_input("fit_bimonotone_partitions: face_partition has " + std::to_string(layout.face_partition.size()) +
+  if (layout.face_patch.size() != static_cast<std::size_t>(t.num_faces()))
+    throw Invalid_input("fit_bimonotone_partitions: face_patch has " + std::to_string(layout.face_patch.size()) +
                         " entries for " + std::to_string(t.num_faces()) + " faces");
 
   // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
@@ -315,14 +317,14 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
   Partition_surfaces out;
   Deviation_report& rep = out.deviation;
   rep.bbox_diagonal = internal::bbox_diagonal(mesh.points);
-  rep.patches.resize(layout.partitions.size());
+  rep.patches.resize(layout.patches.size());
   rep.vertex_mesh_to_surface.assign(mesh.points.size(), -1.0);
   rep.vertex_surface_to_mesh.assign(mesh.points.size(), -1.0);
   const internal::Mesh_distance to_mesh(mesh, options.split);
   std::vector<index_t> slot(mesh.points.size(), null_index);
 
-  for (std::size_t p = 0; p < layout.partitions.size(); ++p) {
-    const Bimonotone_partition& P = layout.partitions[p];
+  for (std::size_t p = 0; p < layout.patches.size(); ++p) {
+    const Bimonotone_partition& P = layout.patches[p];
     internal::Developed_partition dev = internal::develop_partition(mesh, layout, p, slot);
     const std::vector<index_t> loop = internal::partition_boundary_loop(mesh, layout, p);
 
@@ -331,9 +333,9 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
     grid_options.min_control_points = options.min_control_points;
     grid_options.control_points_u = options.control_points_u;
     grid_options.control_points_v = options.control_points_v;
-    const auto [nu, nv] = internal::control_grid_size(static_cast<int>(P.width), static_cast<int>(P.height), grid_options);
+    const auto [nu, nv] = internal::control_grid_size(static_cast<int>(P.a), static_cast<int>(P.b), grid_options);
     if (nu < 4 || nv < 4) throw Invalid_parameter("fit_bimonotone_partitions: needs at least 4 control points per side");
-    const double U = nu - 3.0, V = nv - 3.0, su = U / P.width, sv = V / P.height;
+    const double U = nu - 3.0, V = nv - 3.0, su = U / P.a, sv = V / P.b;
 
     Partition_fit fit;
     fit.vertices = dev.vertices;
@@ -379,16 +381,16 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
     // The deviation (fitting/deviation.h): samples of the partition's closed cells only,
     // then every partition vertex from its final parameters.
     const int sub = options.subdivision;
-    std::vector<char> cell(static_cast<std::size_t>(P.width) * P.height, 0);
-    for (std::size_t k = 0; k < P.faces.size(); ++k) cell[static_cast<std::size_t>(P.face_j[k]) * P.width + P.face_i[k]] = 1;
+    std::vector<char> cell(static_cast<std::size_t>(P.a) * P.b, 0);
+    for (index_t f : P.faces) cell[static_cast<std::size_t>(layout.face_j[f]) * P.a + layout.face_i[f]] = 1;
     // Nearest grid point of a sample, for the per-vertex colouring.
-    std::vector<index_t> at_grid(static_cast<std::size_t>(P.width + 1) * (P.height + 1), null_index);
+    std::vector<index_t> at_grid(static_cast<std::size_t>(P.a + 1) * (P.b + 1), null_index);
     for (std::size_t k = 0; k < dev.vertices.size(); ++k)
-      at_grid[static_cast<std::size_t>(dev.gj[k]) * (P.width + 1) + dev.gi[k]] = dev.vertices[k];
+      at_grid[static_cast<std::size_t>(dev.gj[k]) * (P.a + 1) + dev.gi[k]] = dev.vertices[k];
     internal::Two_way_deviation two_way(to_mesh, surface, options.newton, rep.patches[p], rep);
-    two_way.sample_surface(P.width, P.height, su, sv, U, V, sub, [&](long i, long j) {
-      return i >= 0 && j >= 0 && i < P.width && j < P.height && cell[static_cast<std::size_t>(j) * P.width + i];
-    }, [&](long i, long j) { return at_grid[static_cast<std::size_t>(j) * (P.width + 1) + i]; });
+    two_way.sample_surface(P.a, P.b, su, sv, U, V, sub, [&](long i, long j) {
+      return i >= 0 && j >= 0 && i < P.a && j < P.b && cell[static_cast<std::size_t>(j) * P.a + i];
+    }, [&](long i, long j) { return at_grid[static_cast<std::size_t>(j) * (P.a + 1) + i]; });
     for (std::size_t k = 0; k < pts.size(); ++k)
       two_way.add_vertex(dev.vertices[k], pts[k], fit.parameters[k].u, fit.parameters[k].v);
     two_way.finish();

@@ -1,7 +1,7 @@
 //! \file layout/layout_graph.h
-//! The node/chain graph of a region layout, whichever kind it is: quad patches
-//! (layout/patch_layout.h) or bi-monotone partitions (bimonotone/bimonotone_layout.h),
-//! both given as a region id per face and a boundary flag per edge. Its nodes are the
+//! The node/chain graph of a region layout (layout/region_layout.h), whichever kind it
+//! is: quad patches or bi-monotone partitions, or any region id per face with a boundary
+//! flag per edge. Its nodes are the
 //! vertices where region boundaries meet, end or turn: patch corners, T-junctions
 //! (thesis 4.1: a track ending on another), tracks ending on the mesh boundary, corners of
 //! the mesh boundary, extraordinary vertices on a boundary. Its chains are the runs of
@@ -14,16 +14,15 @@
 //! characteristic (test/layout/test_layout_graph.cpp checks it on every topology).
 //!
 //! \code
-//!   quadpart::Layout_graph g = quadpart::compute_layout_graph(m.topology, layout);   // a Patch_layout
-//!   quadpart::Layout_graph h = quadpart::compute_layout_graph(m.topology, b.face_partition,
-//!                                                             b.edge_is_partition_boundary, b.num_partitions());
+//!   quadpart::Layout_graph g = quadpart::compute_layout_graph(m.topology, layout);   // either kind
+//!   quadpart::Layout_graph h = quadpart::compute_layout_graph(m.topology, face_region, edge_is_boundary, n);
 //!   for (const quadpart::Layout_chain& c : g.chains) ... c.halfedges, c.left_region, c.right_region
 //! \endcode
 #ifndef QUADPART_LAYOUT_LAYOUT_GRAPH_H
 #define QUADPART_LAYOUT_LAYOUT_GRAPH_H
 
 #include <quadpart/exceptions.h>
-#include <quadpart/layout/patch_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/mesh/quad_topology.h>
 
 #include <cstddef>

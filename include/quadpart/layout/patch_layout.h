@@ -7,100 +7,26 @@
 //! a patch, no dangling track). Regions that stay no structured disk are completed by
 //! layout/complete_layout.h.
 //!
-//! Grid convention: face f at (i, j) with frame k0 has corner k0 at grid point (i, j),
-//! k0+1 at (i+1, j), k0+2 at (i+1, j+1), k0+3 at (i, j+1); halfedge 4f+k0 runs along +i.
-//! Patches are numbered by their smallest face; a patch's grid starts at its smallest
-//! face with frame 0, shifted so that i and j start at 0, so the layout depends on the
-//! input's numbering only through that choice.
+//! The result is a `Patch_layout` of kind `Layout_kind::quad_patches`
+//! (layout/region_layout.h, which states the grid convention). Patches are numbered by
+//! their smallest face and each grid starts at its smallest face, so the layout depends
+//! on the input's numbering only through that choice.
 #ifndef QUADPART_LAYOUT_PATCH_LAYOUT_H
 #define QUADPART_LAYOUT_PATCH_LAYOUT_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/layout/internal/develop_patch.h>
 #include <quadpart/mesh/make_quad_mesh.h>
 #include <quadpart/mesh/put_property_maps.h>
 #include <quadpart/tracing/motorcycle_graph.h>
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace quadpart {
-
-//! One patch. For a structured patch, `faces[j * a + i]` is the face at (i, j) and
-//! `vertices[j * (a + 1) + i]` the vertex at grid point (i, j), 0 ≤ i ≤ a, 0 ≤ j ≤ b.
-struct Patch {
-  index_t component = null_index;  //!< connected component of the mesh
-  bool structured = false;         //!< an a×b grid (checked, see `Patch_layout_checks`)
-  bool from_annulus = false;       //!< one of the two disks an annulus was split into
-  index_t a = 0, b = 0;            //!< faces along i and along j (0 when not structured)
-  //! Grid points (0,0), (a,0), (a,b), (0,b) (null_index when not structured).
-  std::array<index_t, 4> corners{{null_index, null_index, null_index, null_index}};
-  std::vector<index_t> faces;      //!< grid order when structured, flood-fill order otherwise
-  std::vector<index_t> vertices;   //!< grid order; empty when not structured
-};
-
-//! The checks of report.json (`checks.structured_disks`,
-//! `checks.no_interior_extraordinary_vertex`) and the dangling-track check.
-struct Patch_layout_checks {
-  //! Every patch is a structured a×b disk: its faces have distinct (i, j) filling
-  //! [0,a)×[0,b), grid neighbours share their edge (not a patch boundary), distinct grid
-  //! points are distinct vertices, and every interior grid point is a regular valence-4
-  //! interior vertex.
-  bool structured_disks = true;
-  //! No extraordinary vertex has all its edges inside one patch.
-  bool no_interior_extraordinary_vertex = true;
-  //! No vertex has exactly one patch-boundary edge.
-  bool no_dangling_track = true;
-  bool all() const { return structured_disks && no_interior_extraordinary_vertex && no_dangling_track; }
-};
-
-//! What layout completion (layout/complete_layout.h) did: the regions it found that were
-//! no structured disk after the annulus split, by kind (each counted once, as first
-//! found), and the paths it added. All zero when every region was a structured disk.
-struct Layout_completion {
-  std::size_t annuli = 0;             //!< χ = 0, two boundary loops, at least one on a track
-  std::size_t cylinders = 0;          //!< χ = 0, both boundary loops on the mesh boundary
-  std::size_t multiply_connected = 0; //!< three or more boundary loops, or two with a handle
-  std::size_t handles = 0;            //!< one boundary loop, genus > 0
-  std::size_t closed = 0;             //!< no boundary at all (a structured torus, ...)
-  std::size_t other = 0;              //!< topological disks that are no a×b grid (seams, pinches, concave corners)
-  std::size_t failed = 0;             //!< regions left unstructured (no cut found)
-  std::size_t paths_added = 0;        //!< completion paths (fixed paths of the graph)
-  std::size_t edges_added = 0;        //!< edges on those paths
-  std::size_t regions_cut() const { return annuli + cylinders + multiply_connected + handles + closed + other; }
-  Layout_completion& operator+=(const Layout_completion& o) {
-    annuli += o.annuli, cylinders += o.cylinders, multiply_connected += o.multiply_connected, handles += o.handles;
-    closed += o.closed, other += o.other, failed += o.failed, paths_added += o.paths_added, edges_added += o.edges_added;
-    return *this;
-  }
-};
-
-//! The patch layout of a quad mesh. Per-face arrays are indexed by face, per-edge by edge.
-struct Patch_layout {
-  std::vector<index_t> face_patch;             //!< patch id of each face
-  std::vector<index_t> face_i, face_j;         //!< grid index (null_index in unstructured patches)
-  std::vector<std::uint8_t> face_frame;        //!< k0 of the grid convention
-  //! Graph edges, mesh-boundary edges and the cuts that split annuli.
-  std::vector<std::uint8_t> edge_is_patch_boundary;
-  std::vector<Patch> patches;
-  //! Interior regular vertices with three patch-boundary edges: a track ending on the
-  //! inside of another (doc/decisions.md, `t_junctions`).
-  std::size_t t_junctions = 0;
-  //! Regular boundary vertices (valence 3) whose interior edge is a patch boundary: a
-  //! track ending on the mesh boundary. Not T-junctions in the sense of doc/decisions.md (the mesh
-  //! boundary is not a track); counted apart.
-  std::size_t boundary_t_junctions = 0;
-  //! Patches that were annuli before splitting (the flood fill gives
-  //! `patches.size() - annuli_split` patches).
-  std::size_t annuli_split = 0;
-  Patch_layout_checks checks;
-  //! What layout completion (layout/complete_layout.h) added to reach this layout.
-  Layout_completion completion;
-  std::size_t num_patches() const { return patches.size(); }
-};
 
 namespace internal {
 
@@ -141,22 +67,14 @@ inline bool fill_layout(const Quad_topology& t, Patch_developer& dev, Patch_layo
 }
 
 //! Vertex checks and T-junctions, from the number of patch-boundary edges at each vertex.
-//! Every edge is left once from each end, by an interior or a boundary halfedge.
 inline void count_layout_vertices(const Quad_topology& t, Patch_layout& L) {
-  const index_t nv = t.num_vertices();
   L.checks.no_interior_extraordinary_vertex = true;
   L.checks.no_dangling_track = true;
-  L.t_junctions = L.boundary_t_junctions = 0;
-  std::vector<int> degree(nv, 0);
-  for (index_t h = 0; h < t.num_halfedges(); ++h) degree[t.origin(h)] += L.edge_is_patch_boundary[t.edge(h)];
-  for (index_t v = 0; v < nv; ++v) {
+  const std::vector<int> degree = count_t_junctions(t, L);
+  for (index_t v = 0; v < t.num_vertices(); ++v) {
     if (t.is_isolated(v)) continue;
     if (degree[v] == 0 && t.is_extraordinary(v)) L.checks.no_interior_extraordinary_vertex = false;
     if (degree[v] == 1) L.checks.no_dangling_track = false;
-    if (degree[v] == 3 && !t.is_extraordinary(v)) {
-      if (t.is_boundary_vertex(v)) ++L.boundary_t_junctions;
-      else ++L.t_junctions;
-    }
   }
 }
 

@@ -13,7 +13,6 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstddef>
-#include <tuple>
 
 namespace quadpart {
 
@@ -61,17 +60,19 @@ void put_edge_flags(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, 
 }
 
 //! The FaceGraph form of a partitioning pipeline (pf, enum, bimonotone): reads `g` once
-//! (`make_quad_mesh(g, np)`, throws `Invalid_input` for an inadmissible mesh), runs
-//! `partition(im.mesh)`, which returns the per-face ids, the per-edge boundary flags and
-//! the number of parts, writes them into `face_map` and `edge_map` and returns the number.
+//! (`make_quad_mesh(g, np)`, throws `Invalid_input` for an inadmissible mesh), runs `partition(im.mesh)`, which returns its layout (a
+//! `Patch_layout`, layout/region_layout.h: any type with `face_patch`,
+//! `edge_is_patch_boundary` and `num_patches()`), writes the region of every face into
+//! `face_map` and the boundary flag of every edge into `edge_map`, and returns the number
+//! of regions.
 template <typename FaceGraph, typename FaceMap, typename EdgeMap, typename NamedParameters, typename Partition>
 std::size_t partition_into_maps(const FaceGraph& g, FaceMap face_map, EdgeMap edge_map, const NamedParameters& np,
                                 Partition partition) {
   auto im = make_quad_mesh(g, np);
-  const auto [ids, flags, parts] = partition(im.mesh);
-  put_face_ids(im, face_map, ids);
-  put_edge_flags(im, g, edge_map, flags);
-  return parts;
+  const auto layout = partition(im.mesh);
+  put_face_ids(im, face_map, layout.face_patch);
+  put_edge_flags(im, g, edge_map, layout.edge_is_patch_boundary);
+  return layout.num_patches();
 }
 
 } // namespace quadpart

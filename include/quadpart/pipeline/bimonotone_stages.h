@@ -127,7 +127,7 @@ struct Feature_detection_stage : Bound_parameters<Feature_detection_stage, Featu
 
 //! Quadrivial region growing (3.5, Algorithm 1; key `shape` P_β) between the feature
 //! curves and the EMG edges. Reads: bimonotone.emg_layout, features. Writes:
-//! bimonotone.qrg_layout and layout; listed as "qrg". `options.seed` counts only with
+//! bimonotone.qrg_layout and layout (now bi-monotone partitions); listed as "qrg". `options.seed` counts only with
 //! `Qrg_seed_choice::random`, not the default: it has no key, so that no key is ever
 //! silently without effect.
 template <class Traits = Bimonotone_region_traits>
@@ -149,9 +149,8 @@ struct Qrg_stage : Bound_parameters<Qrg_stage<Traits>, Qrg_options> {
     internal::require_bimonotone_input(s, name);
     Bimonotone_state& b = s.bimonotone;
     b.qrg_layout = grow_quadrivial_regions(*s.mesh, b.emg_layout, b.features.edge_is_feature, options, traits);
-    b.layout = b.qrg_layout;
-    b.has_layout = true;
-    internal::set_partitions(record, name, b.qrg_layout.num_partitions());
+    s.layout = b.qrg_layout;
+    internal::set_partitions(record, name, b.qrg_layout.num_patches());
   }
 };
 
@@ -173,7 +172,7 @@ struct Screening_stage : Bound_parameters<Screening_stage, Screening_options> {
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout; }
+  bool applies(const Pipeline_state& s) const { return s.layout.kind == Layout_kind::bimonotone_partitions; }
   void run(Pipeline_state& s, Stage_record& record) const {
     internal::require_bimonotone_input(s, name);
     Bimonotone_state& b = s.bimonotone;
@@ -182,13 +181,13 @@ struct Screening_stage : Bound_parameters<Screening_stage, Screening_options> {
     std::vector<std::uint8_t> feature = b.features.edge_is_feature;
     for (index_t e = 0; e < ne; ++e)
       if (b.edge_is_screened[e]) feature[e] = 1;
-    b.layout = make_bimonotone_layout(*s.mesh, b.layout.face_partition, feature);
-    internal::set_partitions(record, name, b.layout.num_partitions());
+    s.layout = make_bimonotone_layout(*s.mesh, std::move(s.layout.face_patch), feature);
+    internal::set_partitions(record, name, s.layout.num_patches());
   }
 };
 
 //! Planar partitions (3.6.1, the detection half; key `planarity` T_Γ0). Reads:
-//! bimonotone.layout, face normals. Writes: each partition's `planar` flag. Not listed.
+//! layout (bi-monotone partitions), face normals. Writes: each partition's `planar` flag. Not listed.
 //! The options of `Planar_detection_stage`.
 struct Planar_detection_options {
   double planarity = Partition_configuration_options().planarity;  //!< T_Γ0: PCI's (3.6.1)
@@ -208,16 +207,16 @@ struct Planar_detection_stage : Bound_parameters<Planar_detection_stage<Traits>,
     if (!(options.planarity >= 0.0) || !std::isfinite(options.planarity))
       throw Invalid_parameter("planarity (T_Gamma0) must be a non-negative number, got " + std::to_string(options.planarity));
   }
-  bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout; }
+  bool applies(const Pipeline_state& s) const { return s.layout.kind == Layout_kind::bimonotone_partitions; }
   void run(Pipeline_state& s, Stage_record&) const {
-    for (Bimonotone_partition& p : s.bimonotone.layout.partitions)
+    for (Bimonotone_partition& p : s.layout.patches)
       p.planar = traits.is_planar(s.bimonotone.face_normals, p.faces, options.planarity);
   }
 };
 
 //! Partition configuration improvement (3.6.1 planar merging, 3.6.3 growing in energy
 //! order; keys `shape` P_β, `planarity` T_Γ0), with the detected and screened curves as
-//! barriers. Reads: bimonotone.layout and measures. Writes: bimonotone.layout; listed as "pci".
+//! barriers. Reads: layout (bi-monotone partitions) and measures. Writes: layout; listed as "pci".
 template <class Traits = Bimonotone_region_traits>
 struct Pci_stage : Bound_parameters<Pci_stage<Traits>, Partition_configuration_options> {
   static constexpr const char* name = "pci";
@@ -231,11 +230,11 @@ struct Pci_stage : Bound_parameters<Pci_stage<Traits>, Partition_configuration_o
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout; }
+  bool applies(const Pipeline_state& s) const { return s.layout.kind == Layout_kind::bimonotone_partitions; }
   void run(Pipeline_state& s, Stage_record& record) const {
     Bimonotone_state& b = s.bimonotone;
-    b.layout = improve_partition_configuration(*s.mesh, b.layout, b.face_nonflatness, b.face_normals, options, traits);
-    internal::set_partitions(record, name, b.layout.num_partitions());
+    s.layout = improve_partition_configuration(*s.mesh, s.layout, b.face_nonflatness, b.face_normals, options, traits);
+    internal::set_partitions(record, name, s.layout.num_patches());
   }
 };
 

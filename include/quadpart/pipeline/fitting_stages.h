@@ -42,7 +42,9 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.has_graph && s.failure.empty(); }
+  bool applies(const Pipeline_state& s) const {
+    return s.has_graph && s.layout.kind == Layout_kind::quad_patches && s.failure.empty();
+  }
   void run(Pipeline_state& s, Stage_record& record) const {
     if (!s.layout.checks.all()) {
       s.failure = "the layout is not valid: no surface fitted";
@@ -61,7 +63,7 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
 };
 
 //! Trimmed least-squares surfaces of the bi-monotone partitions (3.7). Reads:
-//! bimonotone.layout. Writes: fitting.partitions; listed as "fitting".
+//! layout (bi-monotone partitions). Writes: fitting.partitions; listed as "fitting".
 struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bimonotone_fit_options> {
   static constexpr const char* name = "fitting";
   Bimonotone_fit_options options;
@@ -76,13 +78,15 @@ struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bim
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout && s.failure.empty(); }
+  bool applies(const Pipeline_state& s) const {
+    return s.layout.kind == Layout_kind::bimonotone_partitions && s.failure.empty();
+  }
   void run(Pipeline_state& s, Stage_record& record) const {
-    if (!s.bimonotone.layout.checks.all()) {
+    if (!s.layout.checks.all()) {
       s.failure = "the layout is not valid: no surface fitted";
       return;
     }
-    s.fitting.partitions = fit_bimonotone_partitions(*s.mesh, s.bimonotone.layout, options);
+    s.fitting.partitions = fit_bimonotone_partitions(*s.mesh, s.layout, options);
     s.fitting.fitted = true;
     record.name = name;
     record.patches = s.fitting.partitions.surfaces.size();

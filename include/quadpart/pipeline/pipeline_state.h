@@ -7,7 +7,6 @@
 #ifndef QUADPART_PIPELINE_PIPELINE_STATE_H
 #define QUADPART_PIPELINE_PIPELINE_STATE_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
 #include <quadpart/bimonotone/detect_feature_curves.h>
 #include <quadpart/cut/cut_mesh_recursively.h>
 #include <quadpart/cut/merge_motorcycle_graphs.h>
@@ -68,9 +67,7 @@ struct Bimonotone_state {
   std::vector<double> edge_normal_difference; //!< per edge, from the traits
   Feature_detection features;                 //!< 3.4
   std::vector<std::uint8_t> edge_is_screened; //!< 3.6.2, per edge
-  Bimonotone_layout qrg_layout;               //!< after QRG (3.5)
-  Bimonotone_layout layout;                   //!< the current partitions
-  bool has_layout = false;
+  Bimonotone_layout qrg_layout;               //!< after QRG (3.5); the current partitions are `Pipeline_state::layout`
 };
 
 //! What the fitting stages leave behind.
@@ -89,7 +86,9 @@ struct Pipeline_state : Pipeline_state_base {
   // Quad layouts (motorcycle graphs and their patches).
   Motorcycle_graph graph;                          //!< the current motorcycle graph
   bool has_graph = false;
-  Patch_layout layout;                             //!< patches of `graph`
+  //! The current layout: the patches of `graph` (`Layout_kind::quad_patches`), or, from
+  //! the QRG stage on, the bi-monotone partitions (`Layout_kind::bimonotone_partitions`).
+  Patch_layout layout;
   std::optional<Speed_control> speed_control;      //!< the speed `graph` was traced with; none: constant
   std::optional<Reference_graph> reference_mcg;    //!< plain MCG (Reference_mcg_stage)
   std::vector<Feature_curve> feature_curves;       //!< tracer seeds (4.2.2.3), user curves first
@@ -131,12 +130,10 @@ decltype(auto) with_tracing_speed(const Pipeline_state& s, F&& f) {
 //! FaceGraph `im` was made from (`make_quad_mesh(g)`). Returns the number of patches.
 template <typename FaceGraph, typename FacePatchMap>
 std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipeline_state& s, FacePatchMap face_patch_map) {
-  const bool bimonotone = s.bimonotone.has_layout;
-  const std::vector<index_t>& id = bimonotone ? s.bimonotone.layout.face_partition : s.layout.face_patch;
-  if (id.size() != im.faces.size())
+  if (s.layout.face_patch.size() != im.faces.size())
     throw Invalid_parameter("put_face_patches: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  put_face_ids(im, face_patch_map, id);
-  return bimonotone ? s.bimonotone.layout.num_partitions() : s.layout.num_patches();
+  put_face_ids(im, face_patch_map, s.layout.face_patch);
+  return s.layout.num_patches();
 }
 
 //! Writes whether every edge of `g` is a patch (partition) boundary or a mesh-boundary
@@ -144,11 +141,9 @@ std::size_t put_face_patches(const Indexed_quad_mesh<FaceGraph>& im, const Pipel
 template <typename FaceGraph, typename EdgeIsPatchBoundaryMap>
 void put_patch_boundaries(const Indexed_quad_mesh<FaceGraph>& im, const FaceGraph& g, const Pipeline_state& s,
                           EdgeIsPatchBoundaryMap edge_map) {
-  const std::vector<std::uint8_t>& b =
-      s.bimonotone.has_layout ? s.bimonotone.layout.edge_is_partition_boundary : s.layout.edge_is_patch_boundary;
-  if (b.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
+  if (s.layout.edge_is_patch_boundary.size() != static_cast<std::size_t>(im.mesh.topology.num_edges()))
     throw Invalid_parameter("put_patch_boundaries: the state holds no layout of this mesh (run a pipeline on im.mesh first)");
-  put_edge_flags(im, g, edge_map, b);
+  put_edge_flags(im, g, edge_map, s.layout.edge_is_patch_boundary);
 }
 
 } // namespace quadpart

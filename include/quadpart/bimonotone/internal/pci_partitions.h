@@ -7,7 +7,7 @@
 #ifndef QUADPART_BIMONOTONE_INTERNAL_PCI_PARTITIONS_H
 #define QUADPART_BIMONOTONE_INTERNAL_PCI_PARTITIONS_H
 
-#include <quadpart/bimonotone/bimonotone_layout.h>
+#include <quadpart/layout/region_layout.h>
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
 #include <quadpart/bimonotone/partition_configuration_options.h>
 #include <quadpart/exceptions.h>
@@ -45,27 +45,26 @@ struct Pci_partitions {
     fi.assign(nf, 0);
     fj.assign(nf, 0);
     fk.assign(nf, 0);
-    for (std::size_t p = 0; p < in.partitions.size(); ++p) {
-      const Bimonotone_partition& bp = in.partitions[p];
+    if (in.face_i.size() != std::size_t(nf) || in.face_j.size() != std::size_t(nf) ||
+        in.face_frame.size() != std::size_t(nf))
+      throw Invalid_input("improve_partition_configuration: the layout's grid arrays do not have one entry per face");
+    for (std::size_t p = 0; p < in.patches.size(); ++p) {
+      const Bimonotone_partition& bp = in.patches[p];
       if (bp.faces.empty())
         throw Invalid_input("improve_partition_configuration: partition " + std::to_string(p) + " has no face");
-      if (bp.face_i.size() != bp.faces.size() || bp.face_j.size() != bp.faces.size() ||
-          bp.face_frame.size() != bp.faces.size())
-        throw Invalid_input("improve_partition_configuration: partition " + std::to_string(p) + " (face " +
-                            std::to_string(bp.faces.front()) + ") has grid arrays of the wrong size");
       Part q;
       for (std::size_t k = 0; k < bp.faces.size(); ++k) {
         const index_t f = bp.faces[k];
         if (f < 0 || f >= nf || part[f] != null_index)
           throw Invalid_input("improve_partition_configuration: face " + std::to_string(f) + " of partition " +
                               std::to_string(p) + " is not a face of the mesh or lies in two partitions");
-        if (bp.face_i[k] == null_index || bp.face_j[k] == null_index)
+        if (in.face_i[f] == null_index || in.face_j[f] == null_index)
           throw Invalid_input("improve_partition_configuration: partition " + std::to_string(p) + " (face " +
                               std::to_string(f) + ") has no grid: it is not a bi-monotone region");
         part[f] = static_cast<index_t>(p);
-        fi[f] = bp.face_i[k];
-        fj[f] = bp.face_j[k];
-        fk[f] = bp.face_frame[k];
+        fi[f] = in.face_i[f];
+        fj[f] = in.face_j[f];
+        fk[f] = in.face_frame[f];
         q.faces.push_back(f);
       }
       parts.push_back(std::move(q));

@@ -141,8 +141,8 @@ public:
     p.faces = grid_f_;
     p.vertices = grid_v_;
     const index_t w = a_ + 1;
-    p.corners = {{grid_v_[0], grid_v_[a_], grid_v_[static_cast<std::size_t>(b_) * w + a_],
-                  grid_v_[static_cast<std::size_t>(b_) * w]}};
+    p.corners = {grid_v_[0], grid_v_[a_], grid_v_[static_cast<std::size_t>(b_) * w + a_],
+                 grid_v_[static_cast<std::size_t>(b_) * w]};
     for (index_t k = begin_[group_]; k < begin_[group_ + 1]; ++k) {
       const index_t f = order_[k];
       face_i[f] = cell_[f].i - imin_;
