@@ -1,6 +1,7 @@
 // The bi-monotone check and the layout builder (thesis 3.1 "bi-monotone", 3.6.3 "Mesh
 // regularity"): hand-made face sets on open grids and on generated voxel/box meshes.
 #include <quadpart/bimonotone/make_bimonotone_layout.h>
+#include <quadpart/layout/layout_graph.h>
 #include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_mesh.h>
 
@@ -87,6 +88,34 @@ void check_partition_grids(const Quad_mesh& m, const Bimonotone_layout& L) {
     }
   }
   BOOST_TEST(total == std::size_t(t.num_faces()));
+  // One layout type (layout/region_layout.h): the kind, the corners as turning points of
+  // the boundary, each a node of the layout's node/chain graph; a bi-monotone partition is
+  // a disk bounded by grid lines, so its convex corners outnumber its concave ones by 4.
+  BOOST_TEST((L.kind == Layout_kind::bimonotone_partitions));
+  const Layout_graph lg = compute_layout_graph(t, L);
+  if (L.checks.all())
+    for (std::size_t p = 0; p < L.patches.size(); ++p) {
+      int turning = 0;
+      for (index_t v : L.patches[p].corners) {
+        BOOST_TEST(lg.vertex_node[v] != null_index, "corner " << v << " of partition " << p << " is no node");
+        int inside = 0;
+        for (index_t f : faces_around(t, v)) inside += L.face_patch[f] == static_cast<index_t>(p) ? 1 : 0;
+        turning += inside == 1 ? 1 : inside == 3 ? -1 : 0;
+      }
+      BOOST_TEST(turning == 4, "partition " << p << ": convex minus concave corners " << turning);
+    }
+  std::size_t t_junctions = 0;
+  for (index_t v = 0; v < t.num_vertices(); ++v) {
+    int boundary = 0;
+    const index_t start = t.vertex_halfedge(v);
+    index_t o = start;
+    do {
+      boundary += L.edge_is_patch_boundary[t.edge(o)];
+      o = t.rotate_ccw(o);
+    } while (o != start);
+    if (!t.is_boundary_vertex(v) && !t.is_extraordinary(v) && boundary == 3) ++t_junctions;
+  }
+  BOOST_TEST(L.t_junctions == t_junctions);
   for (index_t e = 0; e < t.num_edges(); ++e) {
     if (t.is_boundary_edge(e)) {
       BOOST_TEST(L.edge_is_patch_boundary[e] == 1);
