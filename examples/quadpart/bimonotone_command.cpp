@@ -51,20 +51,17 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   const Bimonotone_layout& L = r.layout;
 
   Partition_surfaces fitted;
+  Patch_continuity continuity;
   if (fit && L.checks.all()) {
     fitted = fit_bimonotone_partitions(m, L, setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options);
+    continuity = measure_partition_continuity(m, L, fitted.surfaces, Continuity_features{&r.theta, setup.tool.coverage.angle});
   }
   auto t3 = Clock::now();
 
   // Counts shared with the other pipelines (doc/command_line.md, report.json).
   const Quad_topology& t = m.topology;
-  const double feature_angle = setup.tool.coverage.angle;
-  std::size_t feature_total = 0, feature_on_boundary = 0, curve_edges = 0, screened_edges = 0;
+  std::size_t curve_edges = 0, screened_edges = 0;
   for (index_t e = 0; e < t.num_edges(); ++e) {
-    if (r.theta[e] > feature_angle) {
-      ++feature_total;
-      feature_on_boundary += L.edge_is_patch_boundary[e] ? 1 : 0;
-    }
     curve_edges += r.features.edge_is_feature[e] ? 1 : 0;
     screened_edges += (!r.edge_is_screened.empty() && r.edge_is_screened[e]) ? 1 : 0;
   }
@@ -75,18 +72,11 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   report["input"] = input_json(input);
   report["pipeline"] = setup.pipeline;
   report["parameters"] = parameters_json(setup);
-  report["patches"] = L.num_patches();
-  report["t_junctions"] = L.t_junctions;
   // The bi-monotone partitions are not bounded by motorcycle tracks: `paths` and
-  // `global_cost` are those of the EMG the pipeline starts from (doc/command_line.md).
-  report["paths"] = r.graph.num_paths();
-  report["global_cost"] = emg_cost;
-  report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", feature_total}, {"on_boundary", feature_on_boundary}};
-  report["valid"] = L.checks.all();
-  report["checks"] = layout_checks_json(L);
-  // Completion of the EMG the partitions start from (layout/complete_layout.h).
-  report["annuli_split"] = r.emg_layout.annuli_split;
-  report["completion"] = completion_json(r.emg_layout.completion);
+  // `global_cost` are those of the EMG the pipeline starts from, and so are the annulus
+  // split and the completion (doc/command_line.md).
+  const auto [feature_total, feature_on_boundary] =
+      add_layout_report(report, L, r.emg_layout, r.graph.num_paths(), emg_cost, r.theta, setup.tool.coverage.angle);
   // read: parsing the file; mesh (added): refinement and validation into the index mesh.
   report["timings_ms"] = {{"read", in.read_ms},
                           {"mesh", ms_between(t0, t1) - in.read_ms},
@@ -98,6 +88,7 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   } else if (fit) {
     ordered_json f = {{"method", "approximate"}, {"trimmed", true}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, fitted.deviation);
+    f["continuity"] = continuity_json(continuity, false);  // added 2026-12-19
     report["fit"] = f;
   }
   ordered_json stages = ordered_json::array();

@@ -132,6 +132,43 @@ void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_r
 }
 
 //! patch_id.txt: one id per input face, in input order.
+std::pair<std::size_t, std::size_t> add_layout_report(nlohmann::ordered_json& report, const quadpart::Patch_layout& L,
+                                                      const quadpart::Patch_layout& completed, std::size_t paths,
+                                                      double global_cost, const std::vector<double>& theta,
+                                                      double feature_angle) {
+  std::size_t total = 0, on_boundary = 0;
+  for (std::size_t e = 0; e < theta.size(); ++e)
+    if (theta[e] > feature_angle) {
+      ++total;
+      on_boundary += L.edge_is_patch_boundary[e] ? 1 : 0;
+    }
+  report["patches"] = L.num_patches();
+  report["t_junctions"] = L.t_junctions;
+  report["paths"] = paths;
+  report["global_cost"] = global_cost;
+  report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", total}, {"on_boundary", on_boundary}};
+  report["valid"] = L.checks.all();
+  report["checks"] = layout_checks_json(L);
+  report["annuli_split"] = completed.annuli_split;
+  report["completion"] = completion_json(completed.completion);
+  report["boundary_t_junctions"] = L.boundary_t_junctions;
+  return {total, on_boundary};
+}
+
+nlohmann::ordered_json continuity_json(const quadpart::Patch_continuity& c, bool whole_sides) {
+  using nlohmann::ordered_json;
+  auto stats = [](const quadpart::Deviation_statistics& d) { return ordered_json{{"rms", d.rms}, {"max", d.max}}; };
+  ordered_json j = {{"shared_edges", c.shared_edges}, {"g0_gap", stats(c.g0)}, {"g1_angle_deg", stats(c.g1_deg)}};
+  if (whole_sides)
+    j["whole_sides"] = {{"edges", c.whole_side_edges},
+                        {"g0_gap", stats(c.whole_side_g0)},
+                        {"g1_angle_deg", stats(c.whole_side_g1_deg)}};
+  // Added 2026-12-19: the same split into feature and smooth boundaries.
+  j["feature"] = {{"edges", c.feature_edges}, {"g0_gap", stats(c.feature_g0)}, {"g1_angle_deg", stats(c.feature_g1_deg)}};
+  j["smooth"] = {{"edges", c.smooth_edges}, {"g0_gap", stats(c.smooth_g0)}, {"g1_angle_deg", stats(c.smooth_g1_deg)}};
+  return j;
+}
+
 //! The layout files of DIR for either kind of layout (doc/command_line.md): patch_id.txt,
 //! patches.ply, layout.obj and layout.json. The largest, patches.ply, is written on a thread
 //! of its own, side by side with the others (at 10^6 faces writing is a quarter of the

@@ -4,6 +4,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
+#include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/layout/region_layout.h>
 #include <quadpart/mesh/polygon_soup.h>
 #include <quadpart/mesh/quad_mesh_report.h>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace quadpart {
@@ -57,6 +59,22 @@ void add_deviation_json(nlohmann::ordered_json& fit, const quadpart::Deviation_r
 
 //! patch_id.txt: one id per input face, in input order.
 void write_patch_ids(const std::string& path, const std::vector<quadpart::index_t>& face_patch);
+
+//! The layout's keys of report.json for either kind of layout (doc/command_line.md), in
+//! this order: `patches`, `t_junctions`, `paths`, `global_cost`, `feature_edges` (edges
+//! with θ above `feature_angle`, and how many of them lie on region boundaries), `valid`,
+//! `checks`, `annuli_split` and `completion` (of `completed`: the layout itself, or for
+//! bi-monotone partitions the EMG they start from), `boundary_t_junctions`. Returns the
+//! counts of `feature_edges` (total, on boundaries).
+std::pair<std::size_t, std::size_t> add_layout_report(nlohmann::ordered_json& report, const quadpart::Patch_layout& L,
+                                                      const quadpart::Patch_layout& completed, std::size_t paths,
+                                                      double global_cost, const std::vector<double>& theta,
+                                                      double feature_angle);
+
+//! report.json's `fit.continuity` (doc/command_line.md): `shared_edges`, `g0_gap`,
+//! `g1_angle_deg`, with `whole_sides` for quad patches, `feature` and `smooth` (edges with
+//! θ above / at most `feature_angle`).
+nlohmann::ordered_json continuity_json(const quadpart::Patch_continuity& c, bool whole_sides);
 
 //! patch_id.txt, patches.ply (binary unless `ascii`), layout.obj and layout.json of
 //! either kind of layout into `dir` (doc/command_line.md).

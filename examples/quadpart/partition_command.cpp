@@ -197,34 +197,20 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     fitted = fit_bspline_patches(m, r.layout, fo);
     line.show("quadpart: measuring the deviation ...");
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
-    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces);
+    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces,
+                                          Continuity_features{&theta, setup.tool.coverage.angle});
   }
   auto t3 = Clock::now();
 
   const Patch_layout& L = r.layout;
-  const double feature_angle = setup.tool.coverage.angle;
-  std::size_t feature_total = 0, feature_on_boundary = 0;
-  for (index_t e = 0; e < m.topology.num_edges(); ++e)
-    if (theta[e] > feature_angle) {
-      ++feature_total;
-      feature_on_boundary += L.edge_is_patch_boundary[e] ? 1 : 0;
-    }
 
   ordered_json report;
   report["schema_version"] = 1;
   report["input"] = input_json(input);
   report["pipeline"] = pipeline;
   report["parameters"] = parameters_json(setup);
-  report["patches"] = L.num_patches();
-  report["t_junctions"] = L.t_junctions;
-  report["paths"] = r.graph.num_paths();
-  report["global_cost"] = r.global_cost;
-  report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", feature_total}, {"on_boundary", feature_on_boundary}};
-  report["valid"] = L.checks.all();
-  report["checks"] = layout_checks_json(L);
-  report["annuli_split"] = L.annuli_split;
-  report["completion"] = completion_json(L.completion);
-  report["boundary_t_junctions"] = L.boundary_t_junctions;
+  const auto [feature_total, feature_on_boundary] =
+      add_layout_report(report, L, L, r.graph.num_paths(), r.global_cost, theta, setup.tool.coverage.angle);
   // read: parsing the file; mesh (added): refinement and validation into the index mesh.
   report["timings_ms"] = {{"read", in.read_ms},
                           {"mesh", ms_between(t0, t1) - in.read_ms},
@@ -237,14 +223,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     // fit.rms / fit.max: the union of both directions (doc/command_line.md).
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, deviation);
-    f["continuity"] = {{"shared_edges", continuity.shared_edges},
-                       {"g0_gap", {{"rms", continuity.g0.rms}, {"max", continuity.g0.max}}},
-                       {"g1_angle_deg", {{"rms", continuity.g1_deg.rms}, {"max", continuity.g1_deg.max}}},
-                       {"whole_sides", {{"edges", continuity.whole_side_edges},
-                                        {"g0_gap", {{"rms", continuity.whole_side_g0.rms},
-                                                    {"max", continuity.whole_side_g0.max}}},
-                                        {"g1_angle_deg", {{"rms", continuity.whole_side_g1_deg.rms},
-                                                          {"max", continuity.whole_side_g1_deg.max}}}}}};
+    f["continuity"] = continuity_json(continuity, true);
     report["fit"] = f;
   }
   report["stages"] = r.stages;
