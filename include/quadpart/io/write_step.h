@@ -6,6 +6,11 @@
 //! all in one SHELL_BASED_SURFACE_MODEL of a MANIFOLD_SURFACE_SHAPE_REPRESENTATION
 //! attached to a product. Units: mm. Written atomically.
 //!
+//! B-rep (io/patch_brep.h): `write_step(…, const Patch_brep&)` writes the layout's
+//! topology instead: shared VERTEX_POINTs and EDGE_CURVEs, faces bounded by one edge per
+//! chain, a MANIFOLD_SOLID_BREP per closed component and an OPEN_SHELL per component with
+//! boundary (see that overload). The CLI writes this form.
+//!
 //! Trimmed surfaces (bi-monotone partitions, fitting/fit_bimonotone_partitions.h):
 //! `write_step(…, trims)` bounds each ADVANCED_FACE by its trimming polyline instead,
 //! one EDGE_CURVE per maximal straight run; the runs are isoparametric (partitions are
@@ -20,8 +25,10 @@
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/trim_curve.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>  // internal::cad_real
 
+#include <cmath>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -37,6 +44,10 @@ struct Step_options {
   std::string timestamp = "1970-01-01T00:00:00";
   std::string file_name = "surfaces.step";  //!< the path's file name when written to a path
   std::string product_name = "quadpart_surfaces";
+  //! B-rep files (`write_step(…, const Patch_brep&, …)`): the length uncertainty
+  //! (UNCERTAINTY_MEASURE_WITH_UNIT) as a fraction of the mesh's bounding-box diagonal; a
+  //! reader takes it as the tolerance of vertices and edges that meet exactly.
+  double brep_uncertainty = 1e-7;
 };
 
 namespace internal {
@@ -190,39 +201,55 @@ inline std::string step_string(const std::string& s) {
 
 
 
+//! What the DATA section's preamble defines for the shapes that follow.
+struct Step_context {
+  int product_definition_shape = 0, context = 0, placement = 0;
+  std::string product_name;
+};
+
+//! HEADER section, then product, units, uncertainty (`uncertainty` mm) and the geometric
+//! context named `context_name`.
+inline Step_context step_preamble(std::ostream& out, Step_data& d, const Step_options& options, const std::string& description,
+                                  double uncertainty, const std::string& context_name) {
+  out << "ISO-10303-21;\nHEADER;\n"
+      << "FILE_DESCRIPTION((" << step_string(description) << "),'2;1');\n"
+      << "FILE_NAME(" << step_string(options.file_name) << ',' << step_string(options.timestamp)
+      << ",(''),(''),'quadpart 0.1.0','quadpart','');\n"
+      << "FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n";
+  Step_context c;
+  const int app = d.add("APPLICATION_CONTEXT('automotive design')");
+  d.add("APPLICATION_PROTOCOL_DEFINITION('international standard','automotive_design',2000," + Step_data::ref(app) + ")");
+  const int pctx = d.add("PRODUCT_CONTEXT(''," + Step_data::ref(app) + ",'mechanical')");
+  c.product_name = step_string(options.product_name);
+  const int product = d.add("PRODUCT(" + c.product_name + ',' + c.product_name + ",'',(" + Step_data::ref(pctx) + "))");
+  d.add("PRODUCT_RELATED_PRODUCT_CATEGORY('part',$,(" + Step_data::ref(product) + "))");
+  const int formation = d.add("PRODUCT_DEFINITION_FORMATION('',''," + Step_data::ref(product) + ")");
+  const int pdctx = d.add("PRODUCT_DEFINITION_CONTEXT('part definition'," + Step_data::ref(app) + ",'design')");
+  const int pdef = d.add("PRODUCT_DEFINITION('design',''," + Step_data::ref(formation) + ',' + Step_data::ref(pdctx) + ")");
+  c.product_definition_shape = d.add("PRODUCT_DEFINITION_SHAPE(''," + std::string("''") + ',' + Step_data::ref(pdef) + ")");
+  const int length = d.add("(LENGTH_UNIT()NAMED_UNIT(*)SI_UNIT(.MILLI.,.METRE.))");
+  const int angle = d.add("(NAMED_UNIT(*)PLANE_ANGLE_UNIT()SI_UNIT($,.RADIAN.))");
+  const int solid = d.add("(NAMED_UNIT(*)SI_UNIT($,.STERADIAN.)SOLID_ANGLE_UNIT())");
+  const int unc = d.add("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(" + cad_real(uncertainty) + ")," + Step_data::ref(length) +
+                        ",'distance_accuracy_value','confusion accuracy')");
+  c.context = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(3)GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((" + Step_data::ref(unc) +
+                    "))GLOBAL_UNIT_ASSIGNED_CONTEXT((" + Step_data::ref(length) + ',' + Step_data::ref(angle) + ',' +
+                    Step_data::ref(solid) + "))REPRESENTATION_CONTEXT('3D'," + step_string(context_name) + "))");
+  const int origin = d.point({0, 0, 0});
+  const int z = d.add("DIRECTION('',(0.,0.,1.))"), x = d.add("DIRECTION('',(1.,0.,0.))");
+  c.placement = d.add("AXIS2_PLACEMENT_3D(''," + Step_data::ref(origin) + ',' + Step_data::ref(z) + ',' + Step_data::ref(x) + ")");
+  return c;
+}
+
 //! The whole file; `trims` null for untrimmed four-sided faces.
 inline void write_step_file(std::ostream& out, const std::vector<Bspline_surface>& surfaces, const std::vector<Trim_curve>* trims,
                             const Step_options& options) {
   for (std::size_t k = 0; k < surfaces.size(); ++k)
     if (options.knot_form == Knot_form::uniform && surfaces[k].knot_form() != Knot_form::uniform)
       throw Invalid_parameter("write_step: surface " + std::to_string(k) + " is clamped and cannot be written with uniform knots");
-  out << "ISO-10303-21;\nHEADER;\n"
-      << "FILE_DESCRIPTION(('quadpart: uniform bicubic B-spline surfaces, one face per patch'),'2;1');\n"
-      << "FILE_NAME(" << step_string(options.file_name) << ',' << step_string(options.timestamp)
-      << ",(''),(''),'quadpart 0.1.0','quadpart','');\n"
-      << "FILE_SCHEMA(('AUTOMOTIVE_DESIGN { 1 0 10303 214 1 1 1 1 }'));\nENDSEC;\nDATA;\n";
   Step_data d(out);
-  const int app = d.add("APPLICATION_CONTEXT('automotive design')");
-  d.add("APPLICATION_PROTOCOL_DEFINITION('international standard','automotive_design',2000," + Step_data::ref(app) + ")");
-  const int pctx = d.add("PRODUCT_CONTEXT(''," + Step_data::ref(app) + ",'mechanical')");
-  const std::string pname = step_string(options.product_name);
-  const int product = d.add("PRODUCT(" + pname + ',' + pname + ",'',(" + Step_data::ref(pctx) + "))");
-  d.add("PRODUCT_RELATED_PRODUCT_CATEGORY('part',$,(" + Step_data::ref(product) + "))");
-  const int formation = d.add("PRODUCT_DEFINITION_FORMATION('',''," + Step_data::ref(product) + ")");
-  const int pdctx = d.add("PRODUCT_DEFINITION_CONTEXT('part definition'," + Step_data::ref(app) + ",'design')");
-  const int pdef = d.add("PRODUCT_DEFINITION('design',''," + Step_data::ref(formation) + ',' + Step_data::ref(pdctx) + ")");
-  const int pds = d.add("PRODUCT_DEFINITION_SHAPE(''," + std::string("''") + ',' + Step_data::ref(pdef) + ")");
-  const int length = d.add("(LENGTH_UNIT()NAMED_UNIT(*)SI_UNIT(.MILLI.,.METRE.))");
-  const int angle = d.add("(NAMED_UNIT(*)PLANE_ANGLE_UNIT()SI_UNIT($,.RADIAN.))");
-  const int solid = d.add("(NAMED_UNIT(*)SI_UNIT($,.STERADIAN.)SOLID_ANGLE_UNIT())");
-  const int unc = d.add("UNCERTAINTY_MEASURE_WITH_UNIT(LENGTH_MEASURE(1.E-07)," + Step_data::ref(length) +
-                        ",'distance_accuracy_value','confusion accuracy')");
-  const int ctx = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(3)GLOBAL_UNCERTAINTY_ASSIGNED_CONTEXT((" + Step_data::ref(unc) +
-                        "))GLOBAL_UNIT_ASSIGNED_CONTEXT((" + Step_data::ref(length) + ',' + Step_data::ref(angle) + ',' +
-                        Step_data::ref(solid) + "))REPRESENTATION_CONTEXT('3D','quadpart surfaces'))");
-  const int origin = d.point({0, 0, 0});
-  const int z = d.add("DIRECTION('',(0.,0.,1.))"), x = d.add("DIRECTION('',(1.,0.,0.))");
-  const int axis = d.add("AXIS2_PLACEMENT_3D(''," + Step_data::ref(origin) + ',' + Step_data::ref(z) + ',' + Step_data::ref(x) + ")");
+  const Step_context c = step_preamble(out, d, options, "quadpart: uniform bicubic B-spline surfaces, one face per patch", 1e-7,
+                                       "quadpart surfaces");
   std::string shells = "(";
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     const Bspline_surface s = options.knot_form == Knot_form::clamped ? surfaces[k].to_clamped() : surfaces[k];
@@ -231,9 +258,87 @@ inline void write_step_file(std::ostream& out, const std::vector<Bspline_surface
   }
   shells += ')';
   const int model = d.add("SHELL_BASED_SURFACE_MODEL(''," + shells + ")");
-  const int rep = d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + pname + ",(" + Step_data::ref(axis) + ',' +
-                        Step_data::ref(model) + ")," + Step_data::ref(ctx) + ")");
-  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(pds) + ',' + Step_data::ref(rep) + ")");
+  const int rep = d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + c.product_name + ",(" + Step_data::ref(c.placement) + ',' +
+                        Step_data::ref(model) + ")," + Step_data::ref(c.context) + ")");
+  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(c.product_definition_shape) + ',' + Step_data::ref(rep) + ")");
+  out << "ENDSEC;\nEND-ISO-10303-21;\n";
+}
+
+//! A clamped cubic B-spline curve as a B_SPLINE_CURVE_WITH_KNOTS.
+inline int step_curve(Step_data& d, const Brep_curve& c) {
+  std::string pts = "(";
+  for (const Vec3& p : c.control_points) pts += (pts.size() > 1 ? "," : "") + Step_data::ref(d.point(p));
+  auto k = step_knots(c.knots);
+  return d.add("B_SPLINE_CURVE_WITH_KNOTS('',3," + pts + "),.UNSPECIFIED.,.F.,.F.," + k.first + ',' + k.second +
+               ",.UNSPECIFIED.)");
+}
+
+//! The B-rep file (see the public overload).
+inline void write_step_brep(std::ostream& out, const Patch_brep& brep, const Step_options& options) {
+  if (options.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("write_step: a B-rep is written with clamped knots only");
+  if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
+    throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
+  Step_data d(out);
+  const double unc = brep.diagonal > 0 ? options.brep_uncertainty * brep.diagonal : options.brep_uncertainty;
+  const Step_context c = step_preamble(out, d, options, "quadpart: bicubic B-spline faces sharing their edges, one shell per component",
+                                       unc, "quadpart B-rep");
+  std::vector<int> vertex(brep.vertices.size()), edge(brep.edges.size());
+  for (std::size_t k = 0; k < vertex.size(); ++k)
+    vertex[k] = d.add("VERTEX_POINT(''," + Step_data::ref(d.point(brep.vertices[k])) + ")");
+  for (std::size_t k = 0; k < edge.size(); ++k) {
+    const Brep_edge& e = brep.edges[k];
+    const int curve = step_curve(d, e.curve);
+    edge[k] = d.add("EDGE_CURVE('edge " + std::to_string(k) + "'," + Step_data::ref(vertex[e.start]) + ',' +
+                    Step_data::ref(vertex[e.end]) + ',' + Step_data::ref(curve) + ",.T.)");
+  }
+  std::vector<int> face(brep.faces.size());
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    const Brep_face& f = brep.faces[k];
+    const std::string name = "'patch " + std::to_string(f.patch) + "'";
+    const int surface = step_surface(d, brep.surfaces[f.patch], name);
+    // The loop runs counter-clockwise about the face normal: the surface's (u, v) order
+    // when same_sense, reversed otherwise (ISO 10303-42, face_bound).
+    std::string loop = "(";
+    for (std::size_t r = 0; r < f.loop.size(); ++r) {
+      const Brep_oriented_edge& o = f.same_sense ? f.loop[r] : f.loop[f.loop.size() - 1 - r];
+      const bool forward = f.same_sense ? o.forward : !o.forward;
+      loop += (r ? "," : "") + Step_data::ref(d.add("ORIENTED_EDGE('',*,*," + Step_data::ref(edge[o.edge]) + (forward ? ",.T.)" : ",.F.)")));
+    }
+    const int edge_loop = d.add("EDGE_LOOP(''," + loop + "))");
+    const int bound = d.add("FACE_OUTER_BOUND(''," + Step_data::ref(edge_loop) + ",.T.)");
+    face[k] = d.add("ADVANCED_FACE(" + name + ",(" + Step_data::ref(bound) + ")," + Step_data::ref(surface) +
+                    (f.same_sense ? ",.T.)" : ",.F.)"));
+  }
+  std::string solids, open_shells;
+  for (const Brep_shell& sh : brep.shells) {
+    const std::string name = "'component " + std::to_string(sh.component) + "'";
+    std::string faces = "(";
+    for (std::size_t k = 0; k < sh.faces.size(); ++k) faces += (k ? "," : "") + Step_data::ref(face[sh.faces[k]]);
+    faces += ')';
+    if (sh.closed) {
+      const int shell = d.add("CLOSED_SHELL(" + name + ',' + faces + ")");
+      solids += ',' + Step_data::ref(d.add("MANIFOLD_SOLID_BREP(" + name + ',' + Step_data::ref(shell) + ")"));
+    } else {
+      open_shells += (open_shells.empty() ? "" : ",") + Step_data::ref(d.add("OPEN_SHELL(" + name + ',' + faces + ")"));
+    }
+  }
+  // Solids in an advanced B-rep representation, open shells in a surface model; with both,
+  // the second is related to the first (SHAPE_REPRESENTATION_RELATIONSHIP).
+  std::vector<int> reps;
+  const std::string placement = Step_data::ref(c.placement), context = Step_data::ref(c.context);
+  if (!solids.empty())
+    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + solids + ")," + context + ")"));
+  if (!open_shells.empty()) {
+    const int model = d.add("SHELL_BASED_SURFACE_MODEL('',(" + open_shells + "))");
+    reps.push_back(d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ',' +
+                         Step_data::ref(model) + ")," + context + ")"));
+  }
+  if (reps.empty())
+    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ")," + context + ")"));
+  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(c.product_definition_shape) + ',' + Step_data::ref(reps[0]) + ")");
+  if (reps.size() == 2)
+    d.add("SHAPE_REPRESENTATION_RELATIONSHIP('','open shells'," + Step_data::ref(reps[0]) + ',' + Step_data::ref(reps[1]) + ")");
   out << "ENDSEC;\nEND-ISO-10303-21;\n";
 }
 } // namespace internal
@@ -274,6 +379,26 @@ inline void write_step(const std::string& path, const std::vector<Bspline_surfac
   const std::size_t slash = path.find_last_of('/');
   options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
   internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, surfaces, trims, options); });
+}
+
+//! Writes the B-rep `brep` (io/patch_brep.h) to `out` as STEP AP214: each vertex a
+//! VERTEX_POINT, each edge one EDGE_CURVE (its exact B-spline curve) that the faces on
+//! both sides use as ORIENTED_EDGEs, each face an ADVANCED_FACE named 'patch k' on its
+//! B_SPLINE_SURFACE_WITH_KNOTS whose outer bound lists one oriented edge per chain of
+//! its sides (same_sense: the surface normal is the outward one); each closed shell a
+//! CLOSED_SHELL in a MANIFOLD_SOLID_BREP (ADVANCED_BREP_SHAPE_REPRESENTATION), each open
+//! one an OPEN_SHELL of a SHELL_BASED_SURFACE_MODEL (MANIFOLD_SURFACE_SHAPE_REPRESENTATION).
+//! Length uncertainty: `options.brep_uncertainty` × `brep.diagonal`.
+//! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive uncertainty
+inline void write_step(std::ostream& out, const Patch_brep& brep, const Step_options& options = {}) {
+  internal::write_step_brep(out, brep, options);
+}
+
+//! Writes the B-rep to `path` atomically; see the stream overload.
+inline void write_step(const std::string& path, const Patch_brep& brep, Step_options options = {}) {
+  const std::size_t slash = path.find_last_of('/');
+  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
+  internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, brep, options); });
 }
 
 } // namespace quadpart
