@@ -15,6 +15,7 @@
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_deviation_ply.h>
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_step.h>
@@ -189,6 +190,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Patch_surfaces fitted;
   Deviation_report deviation;
   Patch_continuity continuity;
+  Patch_brep brep;
   std::string method;
   if (fit && r.layout.checks.all()) {
     method = setup.get("fit").text;
@@ -199,6 +201,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     line.show("quadpart: measuring the deviation ...");
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
     continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces);
+    brep = make_patch_brep(m, r.layout, fitted);
   }
   auto t3 = Clock::now();
 
@@ -248,6 +251,13 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
                                                     {"max", continuity.whole_side_g0.max}}},
                                         {"g1_angle_deg", {{"rms", continuity.whole_side_g1_deg.rms},
                                                           {"max", continuity.whole_side_g1_deg.max}}}}}};
+    // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
+    f["brep"] = {{"vertices", brep.vertices.size()},
+                 {"edges", brep.edges.size()},
+                 {"faces", brep.faces.size()},
+                 {"closed_shells", brep.num_closed_shells()},
+                 {"open_shells", brep.shells.size() - brep.num_closed_shells()},
+                 {"boundary_edges", brep.num_boundary_edges()}};
     report["fit"] = f;
   }
   report["stages"] = r.stages;
@@ -265,8 +275,8 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
   write_layout_json(dir + "/layout.json", L);
   if (fit && !fitted.surfaces.empty()) {
-    write_iges(dir + "/surfaces.igs", fitted.surfaces);
-    write_step(dir + "/surfaces.step", fitted.surfaces);
+    write_iges(dir + "/surfaces.igs", brep);
+    write_step(dir + "/surfaces.step", brep);
     write_deviation_ply(dir + "/deviation.ply", m, deviation);
   }
   ply.get();  // its exception, if any, before the report
