@@ -69,16 +69,27 @@ endif()
 find_package(OpenCASCADE CONFIG QUIET)
 if(OpenCASCADE_FOUND)
   message(STATUS "quadpart tests: OpenCASCADE ${OpenCASCADE_VERSION} checks the CAD export")
-  foreach(toolkit TKIGES TKSTEP TKXSBase TKBRep TKG3d TKG2d TKMath TKernel)
+  # TKTopAlgo (BRepCheck, BRepGProp) and TKShHealing (free bounds) for the B-rep checks.
+  set(QUADPART_OCCT_LIBRARIES "")
+  foreach(toolkit TKIGES TKSTEP TKXSBase TKShHealing TKTopAlgo TKBRep TKG3d TKG2d TKMath TKernel)
     find_library(QUADPART_OCCT_${toolkit} ${toolkit} HINTS "${OpenCASCADE_LIBRARY_DIR}")
     if(NOT QUADPART_OCCT_${toolkit})
       message(FATAL_ERROR "OpenCASCADE found but its toolkit ${toolkit} is missing")
     endif()
-    target_link_libraries(quadpart_tests PRIVATE "${QUADPART_OCCT_${toolkit}}")
+    list(APPEND QUADPART_OCCT_LIBRARIES "${QUADPART_OCCT_${toolkit}}")
   endforeach()
+  target_link_libraries(quadpart_tests PRIVATE ${QUADPART_OCCT_LIBRARIES})
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fitting/test_cad_export.cpp PROPERTIES
     COMPILE_DEFINITIONS QUADPART_HAVE_OCCT COMPILE_OPTIONS "-isystem;${OpenCASCADE_INCLUDE_DIR}"
     SKIP_UNITY_BUILD_INCLUSION ON)
+  # The checker of test/tools/cad_matrix.py and of the CLI's CAD tests: what OCCT reads from a file.
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(quadpart_occt_check tools/occt_check.cpp)
+  find_library(QUADPART_OCCT_TKMesh TKMesh HINTS "${OpenCASCADE_LIBRARY_DIR}")  # --tessellate only
+  target_link_libraries(quadpart_occt_check PRIVATE quadpart::quadpart nlohmann_json::nlohmann_json ${QUADPART_OCCT_LIBRARIES}
+                        "${QUADPART_OCCT_TKMesh}")
+  target_include_directories(quadpart_occt_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(quadpart_occt_check SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 elseif(DEFINED ENV{CI})
   message(FATAL_ERROR "CI must check the CAD export with OpenCASCADE: install libocct-data-exchange-dev (.ci/setup)")
 else()

@@ -53,6 +53,23 @@ add_test(NAME cli_partition_key_of_other_pipeline COMMAND ${CMAKE_COMMAND} -DQP=
   -DARGS=partition\;--pipeline\;mcg\;--set\;gamma=0.1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=no\ effect
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
+# The CAD files as one B-rep, read by OpenCASCADE (test/tools/occt_check.cpp) on closed
+# meshes with and without T-junctions and on an open one; the full pipeline x mesh
+# matrix is test/tools/cad_matrix.py.
+if(TARGET quadpart_occt_check)
+  foreach(run chair.obj:mcg:approximate chair.obj:emg:interpolate fandisk_pmp.off:pf:interpolate
+              fandisk_pmp.off:enum:approximate drillhole.off:sc:interpolate halftunnel.off:pf:interpolate)
+    string(REPLACE ":" ";" parts ${run})
+    list(GET parts 0 mesh)
+    list(GET parts 1 pipeline)
+    list(GET parts 2 method)
+    string(REGEX REPLACE "\\..*" "" stem ${mesh})
+    add_test(NAME cli_cad_brep_${stem}_${pipeline}_${method} COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+      -DCHECK=$<TARGET_FILE:quadpart_occt_check> -DMESH=${QUADPART_DATA_DIR}/${mesh} -DPIPELINE=${pipeline}
+      -DMETHOD=${method} -DOUT=${OUT}/cad_${stem}_${pipeline}_${method} -P ${CMAKE_CURRENT_SOURCE_DIR}/cad_brep.cmake)
+  endforeach()
+endif()
+
 # enum: cut-and-merge enumeration (4.3) on generated meshes; limits fall back to pf, honestly reported.
 add_test(NAME cli_partition_enum_box COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/enum_box
   -P ${CMAKE_CURRENT_SOURCE_DIR}/enum.cmake)

@@ -1,23 +1,40 @@
 // IGES (entity 128) and STEP AP214 export. The files are checked for their format here
 // and, when the build found OpenCASCADE (QUADPART_HAVE_OCCT), read back with its
 // IGESControl_Reader / STEPControl_Reader: one B-spline face per patch, evaluating like
-// ours within 1e-9 of the bounding-box diagonal. OCCT headers appear in this file only.
+// ours within 1e-9 of the bounding-box diagonal. The B-rep export (io/patch_brep.h) is
+// read back as a CAD system reads it, without sewing: one valid solid per closed
+// component, no free edge, tolerances, volume; one open shell per component with
+// boundary. OCCT headers appear in this file and test/fitting/occt_brep_checks.h only.
+#include "common/mesh_types.h"
 #include "fitting/bimonotone_fixtures.h"
 #include "fitting/fitting_fixtures.h"
 
 #include <quadpart/fitting/approximate_patch.h>
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
+#include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/interpolate_patch.h>
+#include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/io/internal/curve_segment.h>
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
+#include <quadpart/layout/complete_layout.h>
+#include <quadpart/mesh/generators.h>
+#include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/partition_path_flipping.h>
+#include <quadpart/tracing/trace_motorcycle_graph.h>
 
 #include <boost/test/unit_test.hpp>
 
+#include <cctype>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #ifdef QUADPART_HAVE_OCCT
+#include "fitting/occt_brep_checks.h"
+
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
 #include <Geom_BSplineSurface.hxx>
@@ -73,6 +90,171 @@ Partition_surfaces trimmed_partitions(Bimonotone_grid_case& c) {
 }
 
 std::string output(const std::string& name) { return std::string(QUADPART_TEST_OUTPUT_DIR) + "/" + name; }
+
+
+// --- B-rep export -------------------------------------------------------------------
+
+// A point of the clamped cubic (knots, ctrl) by de Boor's algorithm, independent of the
+// library's evaluation.
+Vec3 brep_test_de_boor(const std::vector<double>& knots, const std::vector<Vec3>& ctrl, double x) {
+  const int n = static_cast<int>(ctrl.size());
+  int s = 3;
+  while (s < n - 1 && knots[s + 1] <= x) ++s;
+  Vec3 d[4];
+  for (int j = 0; j < 4; ++j) d[j] = ctrl[s - 3 + j];
+  for (int r = 1; r <= 3; ++r)
+    for (int j = 3; j >= r; --j) {
+      const int i = s - 3 + j;
+      const double a = (x - knots[i]) / (knots[i + 4 - r] - knots[i]);
+      d[j] = (1 - a) * d[j - 1] + a * d[j];
+    }
+  return d[3];
+}
+
+// The volume the faces of `b`'s closed shells enclose, by the divergence theorem on the
+// surfaces themselves: (1/3) sum of the integrals of S . (S_u x S_v), negated on reversed
+// faces, 5-point Gauss-Legendre in every knot span (exact: the integrand has degree 8).
+double brep_test_surface_volume(const Patch_brep& b) {
+  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891};
+  double volume = 0;
+  for (const Brep_shell& sh : b.shells) {
+    if (!sh.closed) continue;
+    for (index_t fi : sh.faces) {
+      const Brep_face& f = b.faces[fi];
+      const Bspline_surface& s = b.surfaces[f.patch];
+      std::vector<double> ku = s.knots_u(), kv = s.knots_v();
+      ku.erase(std::unique(ku.begin(), ku.end()), ku.end());
+      kv.erase(std::unique(kv.begin(), kv.end()), kv.end());
+      double face = 0;
+      for (std::size_t i = 0; i + 1 < ku.size(); ++i)
+        for (std::size_t j = 0; j + 1 < kv.size(); ++j) {
+          const double hu = (ku[i + 1] - ku[i]) / 2, hv = (kv[j + 1] - kv[j]) / 2;
+          for (int a = 0; a < 5; ++a)
+            for (int c = 0; c < 5; ++c) {
+              const Surface_derivatives d = s.derivatives(ku[i] + hu * (1 + x[a]), kv[j] + hv * (1 + x[c]));
+              face += w[a] * w[c] * hu * hv * dot(d.S, cross(d.Su, d.Sv));
+            }
+        }
+      volume += (f.same_sense ? face : -face) / 3;
+    }
+  }
+  return volume;
+}
+
+// A fitted layout of a mesh, its B-rep and what the tests compare with.
+struct Brep_test_case {
+  std::string name;
+  Quad_mesh mesh;
+  Patch_layout layout;
+  Patch_surfaces fitted;
+  Patch_brep brep;
+  Patch_continuity continuity;
+  double mesh_volume = 0;
+  std::size_t boundary_loops = 0;
+  //! The solids' volume must be within 1 % of the mesh's: on meshes fine enough for the
+  //! surfaces to enclose nearly the polyhedron's volume (a coarse curved mesh's smooth
+  //! interpolant bulges out of its flat faces by more).
+  bool compare_mesh_volume = false;
+};
+
+Brep_test_case brep_test_fit(const std::string& name, Quad_mesh m, Patch_layout L, Fit_method method) {
+  Brep_test_case c;
+  c.name = name + (method == Fit_method::interpolate ? " interpolate" : " approximate");
+  BOOST_TEST_REQUIRE(L.checks.all(), c.name);
+  Fit_options o;
+  o.method = method;
+  c.fitted = fit_bspline_patches(m, L, o);
+  c.brep = make_patch_brep(m, L, c.fitted);
+  c.continuity = measure_patch_continuity(m, L, c.fitted.grids, c.fitted.surfaces);
+  for (index_t f = 0; f < m.topology.num_faces(); ++f) {
+    const Vec3 &a = m.points[m.topology.face_vertex(f, 0)], &b = m.points[m.topology.face_vertex(f, 1)],
+               &cc = m.points[m.topology.face_vertex(f, 2)], &d = m.points[m.topology.face_vertex(f, 3)];
+    c.mesh_volume += (dot(a, cross(b, cc)) + dot(a, cross(cc, d))) / 6;
+  }
+  std::vector<char> seen(m.topology.num_halfedges(), 0);
+  for (index_t h = 0; h < m.topology.num_halfedges(); ++h) {
+    if (!m.topology.is_boundary_halfedge(h) || seen[h]) continue;
+    ++c.boundary_loops;
+    for (index_t g = h; !seen[g]; g = m.topology.next(g)) seen[g] = 1;
+  }
+  c.mesh = std::move(m);
+  c.layout = std::move(L);
+  return c;
+}
+
+// The MCG layout (completed where a region is no disk) of a generated mesh.
+Brep_test_case brep_test_mcg(const std::string& name, const Polygon_soup& soup, Fit_method method) {
+  Quad_mesh m = make_quad_mesh(soup);
+  Motorcycle_graph g = trace_motorcycle_graph(m);
+  Patch_layout L = compute_patch_layout(m, g);
+  if (!L.checks.all()) complete_layout(m, g, L, dihedral_angles(m));
+  return brep_test_fit(name, std::move(m), std::move(L), method);
+}
+
+Brep_test_case brep_test_pf(const std::string& file, Fit_method method) {
+  Quad_mesh m = make_quad_mesh(read_real_mesh(file));
+  Path_flipping_partition r = partition_path_flipping(m);
+  return brep_test_fit(file + " pf", std::move(m), std::move(r.layout), method);
+}
+
+// Topology of the B-rep against the layout: every loop closed and listing one edge per
+// chain of the patch's boundary (4 plus the T-junctions and boundary ends on its sides),
+// every edge used by two faces in opposite directions seen from outside (once on the mesh
+// boundary), Euler's formula per closed component.
+void check_brep_topology(const Brep_test_case& c) {
+  BOOST_TEST_CONTEXT(c.name) {
+    const Patch_brep& b = c.brep;
+    const Quad_topology& t = c.mesh.topology;
+    BOOST_TEST_REQUIRE(b.faces.size() == c.layout.num_patches());
+    const Layout_graph g = compute_layout_graph(t, c.layout);
+    BOOST_TEST(b.vertices.size() == g.num_nodes());
+    BOOST_TEST(b.edges.size() == g.num_chains());
+    std::vector<int> forward(b.edges.size(), 0), backward(b.edges.size(), 0);
+    for (const Brep_face& f : b.faces) {
+      const Patch& p = c.layout.patches[f.patch];
+      std::size_t nodes = 0;  // grid boundary vertices of the patch that are nodes
+      for (int j = 0; j <= static_cast<int>(p.b); ++j)
+        for (int i = 0; i <= static_cast<int>(p.a); ++i)
+          if (i == 0 || j == 0 || i == static_cast<int>(p.a) || j == static_cast<int>(p.b))
+            nodes += g.vertex_node[p.vertices[static_cast<std::size_t>(j) * (p.a + 1) + i]] != null_index ? 1 : 0;
+      BOOST_TEST(f.loop.size() == nodes);
+      for (std::size_t k = 0; k < f.loop.size(); ++k) {
+        const Brep_oriented_edge &o = f.loop[k], &next = f.loop[(k + 1) % f.loop.size()];
+        const Brep_edge &e = b.edges[o.edge], &en = b.edges[next.edge];
+        BOOST_TEST((o.forward ? e.end : e.start) == (next.forward ? en.start : en.end));
+        // seen from outside: reversed faces traverse their loop backwards
+        (o.forward == f.same_sense ? forward : backward)[o.edge] += 1;
+      }
+    }
+    std::size_t boundary = 0;
+    for (std::size_t k = 0; k < b.edges.size(); ++k) {
+      const bool on_mesh_boundary = g.chains[k].left_region == null_index || g.chains[k].right_region == null_index;
+      boundary += on_mesh_boundary ? 1 : 0;
+      // once on the mesh boundary (either way: an edge runs along its curve's parameter),
+      // else once each way
+      BOOST_TEST(forward[k] + backward[k] == (on_mesh_boundary ? 1 : 2));
+      if (!on_mesh_boundary) BOOST_TEST(forward[k] == 1);
+    }
+    BOOST_TEST(b.num_boundary_edges() == boundary);
+    BOOST_TEST(b.shells.size() == static_cast<std::size_t>(t.num_components()));
+    for (const Brep_shell& sh : b.shells) {
+      std::set<index_t> vertices, edges;
+      for (index_t f : sh.faces)
+        for (const Brep_oriented_edge& o : b.faces[f].loop) {
+          edges.insert(o.edge);
+          vertices.insert(b.edges[o.edge].start);
+          vertices.insert(b.edges[o.edge].end);
+        }
+      if (sh.closed) {  // V - E + F = 2 - 2 genus, even
+        const long chi = static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(sh.faces.size());
+        BOOST_TEST(chi <= 2);
+        BOOST_TEST(chi % 2 == 0);
+      }
+      for (index_t f : sh.faces) BOOST_TEST(b.faces[f].same_sense == b.faces[sh.faces.front()].same_sense);
+    }
+  }
+}
 
 #ifdef QUADPART_HAVE_OCCT
 // Every face of `shape` as a B-spline surface, in exploration order.
@@ -179,6 +361,51 @@ void check_trims(const TopoDS_Shape& shape, const Partition_surfaces& r, const B
   BOOST_TEST(classified == 3);
 }
 
+
+// `c`'s B-rep written as STEP and IGES and read back without sewing; `strict_tolerance`
+// requires edge and vertex tolerances <= 1e-7 of the diagonal, otherwise they may reach
+// the G0 gap of the fit (sides with T-junctions whose surfaces were fitted apart).
+void check_brep_read_back(const Brep_test_case& c, bool strict_tolerance) {
+  const double diag = c.brep.diagonal;
+  const std::size_t closed = c.brep.num_closed_shells(), open = c.brep.shells.size() - closed;
+  std::string file = c.name;
+  for (char& ch : file)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  write_step(output("brep_" + file + ".step"), c.brep);
+  write_iges(output("brep_" + file + ".igs"), c.brep);
+  for (const std::string ext : {".step", ".igs"}) {
+    BOOST_TEST_CONTEXT(c.name << ext) {
+      const Occt_brep_summary s = summarise_occt_shape(read_cad_file(output("brep_" + file + ext)));
+      BOOST_TEST_MESSAGE(c.name << ext << ": " << s.json() << " t_junctions " << c.layout.t_junctions << " G0 max/diag "
+                                << c.continuity.g0.max / diag);
+      BOOST_TEST_REQUIRE(s.read);
+      BOOST_TEST(s.valid);
+      BOOST_TEST(s.solids == static_cast<int>(closed));
+      BOOST_TEST(s.shells == static_cast<int>(closed + open));
+      BOOST_TEST(s.closed_shells == static_cast<int>(closed));
+      BOOST_TEST(s.faces == static_cast<int>(c.brep.faces.size()));
+      BOOST_TEST(s.edges == static_cast<int>(c.brep.edges.size()));
+      BOOST_TEST(s.vertices == static_cast<int>(c.brep.vertices.size()));
+      BOOST_TEST(s.other_edges == 0);
+      // free edges: the chains on the mesh boundary, forming its boundary loops
+      BOOST_TEST(s.free_edges == static_cast<int>(c.brep.num_boundary_edges()));
+      BOOST_TEST(s.free_wires == static_cast<int>(c.boundary_loops));
+      const double tolerance = std::max(s.max_edge_tolerance, s.max_vertex_tolerance);
+      BOOST_TEST(tolerance <= (strict_tolerance ? 1e-7 * diag : std::max(1e-7 * diag, 1.01 * c.continuity.g0.max)));
+      if (open == 0) {
+        // the reader's solids enclose what our surfaces enclose, with outward normals; where
+        // surfaces leave gaps (T-junction sides fitted apart) that volume depends on the
+        // origin of the divergence theorem, so it is compared on gap-free layouts only
+        const double ours = brep_test_surface_volume(c.brep);
+        BOOST_TEST_MESSAGE(c.name << ext << ": volume " << s.volume << ", of the surfaces " << ours << ", of the mesh "
+                                  << c.mesh_volume);
+        BOOST_TEST(s.volume > 0);
+        if (strict_tolerance) BOOST_TEST(std::abs(s.volume / ours - 1) <= 1e-6);
+        if (c.compare_mesh_volume) BOOST_TEST(std::abs(s.volume / std::abs(c.mesh_volume) - 1) <= 0.01);
+      }
+    }
+  }
+}
 #endif
 
 } // namespace
@@ -371,6 +598,175 @@ BOOST_AUTO_TEST_CASE(opencascade_reads_trimmed_partitions) {
   BOOST_TEST(stp_faces.size() == r.surfaces.size());
   check_occt_evaluation(stp_faces, r.surfaces, diag);
   check_trims(step_shape, r, c);
+#endif
+}
+
+
+BOOST_AUTO_TEST_CASE(curve_segment_is_the_curve_on_its_range) {
+  // A clamped cubic with non-uniform knots (a double knot at 4); pieces over ranges that
+  // start and end on knots, between knots and at the ends evaluate like the whole curve.
+  const std::vector<double> knots = {0, 0, 0, 0, 1, 2.5, 4, 4, 5.5, 7, 7, 7, 7};
+  std::vector<Vec3> ctrl;
+  for (int k = 0; k < 9; ++k) ctrl.push_back({k * 1.0, std::sin(1.3 * k), std::cos(0.7 * k) * k});
+  for (auto range : std::vector<std::pair<double, double>>{{0, 7}, {0.3, 6.2}, {1, 2.5}, {2.2, 2.3}, {4, 7}, {0, 4}, {3.9, 4.1}}) {
+    const auto seg = internal::curve_segment(knots, ctrl, range.first, range.second);
+    BOOST_TEST_REQUIRE(seg.first.size() == seg.second.size() + 4);
+    BOOST_TEST(seg.first.front() == range.first);
+    BOOST_TEST(seg.first.back() == range.second);
+    BOOST_TEST(norm(seg.second.front() - brep_test_de_boor(knots, ctrl, range.first)) <= 1e-13);
+    BOOST_TEST(norm(seg.second.back() - brep_test_de_boor(knots, ctrl, range.second)) <= 1e-13);
+    double err = 0;
+    for (int k = 0; k <= 40; ++k) {
+      const double x = range.first + (range.second - range.first) * k / 40;
+      err = std::max(err, norm(brep_test_de_boor(seg.first, seg.second, x) - brep_test_de_boor(knots, ctrl, x)));
+    }
+    BOOST_TEST(err <= 1e-13);
+  }
+  BOOST_CHECK_THROW(internal::curve_segment(knots, ctrl, 3, 2), Invalid_parameter);
+  BOOST_CHECK_THROW(internal::curve_segment(knots, ctrl, -1, 2), Invalid_parameter);
+}
+
+BOOST_AUTO_TEST_CASE(brep_of_a_box) {
+  // The MCG of a box: 6 faces, 12 edges, 8 vertices, one closed shell, every face on its
+  // 4 edges; inward-oriented faces give reversed faces (same_sense false), not a solid
+  // turned inside out.
+  for (bool inward : {false, true}) {
+    Polygon_soup soup = make_subdivided_box(4, Vec3(2, 2, 2));
+    if (inward)
+      for (auto& q : soup.polygons) std::reverse(q.begin(), q.end());
+    const Brep_test_case c = brep_test_mcg(inward ? "inward box" : "box", soup, Fit_method::interpolate);
+    BOOST_TEST(c.brep.vertices.size() == 8u);
+    BOOST_TEST(c.brep.edges.size() == 12u);
+    BOOST_TEST(c.brep.faces.size() == 6u);
+    BOOST_TEST_REQUIRE(c.brep.shells.size() == 1u);
+    BOOST_TEST(c.brep.shells[0].closed);
+    for (const Brep_face& f : c.brep.faces) {
+      BOOST_TEST(f.loop.size() == 4u);
+      BOOST_TEST(f.same_sense == !inward);
+    }
+    check_brep_topology(c);
+    // vertices are the box corners (interpolation passes through the corner vertices)
+    for (std::size_t k = 0; k < c.brep.vertices.size(); ++k)
+      BOOST_TEST(norm(c.brep.vertices[k] - c.mesh.points[c.brep.vertex_mesh_vertex[k]]) <= 1e-12);
+    std::ostringstream step, iges;
+    write_step(step, c.brep);
+    write_iges(iges, c.brep);
+    const std::string st = step.str();
+    auto count = [&st](const std::string& what) {
+      std::size_t n = 0;
+      for (std::size_t p = st.find(what); p != std::string::npos; p = st.find(what, p + 1)) ++n;
+      return n;
+    };
+    BOOST_TEST(count("VERTEX_POINT(") == 8u);
+    BOOST_TEST(count("EDGE_CURVE(") == 12u);
+    BOOST_TEST(count("ORIENTED_EDGE(") == 24u);
+    BOOST_TEST(count("ADVANCED_FACE(") == 6u);
+    BOOST_TEST(count("CLOSED_SHELL(") == 1u);
+    BOOST_TEST(count("MANIFOLD_SOLID_BREP(") == 1u);
+    BOOST_TEST(count("OPEN_SHELL(") == 0u);
+    std::istringstream lines(st);
+    std::size_t reversed_faces = 0;
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("=ADVANCED_FACE(") != std::string::npos) reversed_faces += line.rfind(",.F.);") == line.size() - 6 ? 1 : 0;
+    BOOST_TEST(reversed_faces == (inward ? 6u : 0u));
+    // the length uncertainty is 1e-7 of the diagonal
+    BOOST_TEST(st.find("LENGTH_MEASURE(" + internal::cad_real(1e-7 * c.brep.diagonal) + ")") != std::string::npos);
+    // same input, same bytes
+    std::ostringstream again;
+    write_step(again, make_patch_brep(c.mesh, c.layout, c.fitted));
+    BOOST_TEST(again.str() == st);
+    Step_options uniform;
+    uniform.knot_form = Knot_form::uniform;
+    std::ostringstream sink;
+    BOOST_CHECK_THROW(write_step(sink, c.brep, uniform), Invalid_parameter);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(brep_topology_on_generated_and_real_layouts) {
+  // Loops, edge uses and Euler's formula on closed, multi-component, open and T-junction
+  // layouts; a face whose sides carry T-junctions lists more than four edges.
+  std::vector<Brep_test_case> cases;
+  for (Fit_method method : {Fit_method::interpolate, Fit_method::approximate}) {
+    cases.push_back(brep_test_mcg("l_shape(2)", make_l_shape(2), method));
+    cases.push_back(brep_test_mcg("two_boxes(3)", make_two_boxes(3), method));
+    cases.push_back(brep_test_mcg("voxel_ring(1)", make_voxel_ring(1), method));
+    cases.push_back(brep_test_mcg("plate_with_round_hole", make_plate_with_round_hole(8, 4), method));
+    cases.push_back(brep_test_pf("fandisk_pmp.off", method));
+  }
+  std::size_t many_sided = 0;
+  for (const Brep_test_case& c : cases) {
+    check_brep_topology(c);
+    for (const Brep_face& f : c.brep.faces) many_sided += f.loop.size() > 4 ? 1 : 0;
+  }
+  BOOST_TEST(many_sided > 0u);
+  BOOST_TEST(cases[1].brep.shells.size() == 2u);
+  BOOST_TEST(!cases[3].brep.shells[0].closed);
+}
+
+BOOST_AUTO_TEST_CASE(opencascade_reads_brep_solids_without_t_junctions) {
+#ifndef QUADPART_HAVE_OCCT
+  BOOST_TEST_MESSAGE("OpenCASCADE not found at configure time: B-rep files not read back");
+#else
+  // Layouts without T-junctions: every side is shared whole, the surfaces meet to
+  // ~1e-14, so tolerances stay at the file's precision (<= 1e-7 of the diagonal).
+  std::size_t checked = 0;
+  for (Fit_method method : {Fit_method::interpolate, Fit_method::approximate})
+    for (const auto& named : std::vector<std::pair<std::string, Polygon_soup>>{
+             {"box(5)", make_subdivided_box(5, Vec3(2, 2, 2))},
+             {"two_boxes(3)", make_two_boxes(3)},
+             {"catmull_clark(box 3, 2)", catmull_clark(make_subdivided_box(3, Vec3(3, 3, 3)), 2)},
+             {"l_shape(2)", make_l_shape(2)},
+             {"voxel_ring(2)", make_voxel_ring(2)},
+             {"stair(2)", make_stair(2)}}) {
+      Brep_test_case c = brep_test_mcg(named.first, named.second, method);
+      if (c.layout.t_junctions != 0) continue;
+      c.compare_mesh_volume = named.first.find("box") != std::string::npos && named.first.find("catmull") == std::string::npos;
+      check_brep_read_back(c, true);
+      ++checked;
+    }
+  BOOST_TEST(checked >= 6u);
+#endif
+}
+
+BOOST_AUTO_TEST_CASE(opencascade_reads_brep_solids_with_t_junctions) {
+#ifndef QUADPART_HAVE_OCCT
+  BOOST_TEST_MESSAGE("OpenCASCADE not found at configure time: B-rep files not read back");
+#else
+  // fandisk with pf (T-junctions): one valid solid, no free edge, volume within 1 %.
+  // The tolerance a reader gives an edge on a side with T-junctions is the gap between
+  // the surfaces there, which independent fits leave (fit.continuity); the bound below is
+  // 1e-7 of the diagonal once such sides share their boundary curves (issue 17 item 1,
+  // G0 <= 1e-9 of the diagonal), the measured gap until then.
+  for (Fit_method method : {Fit_method::interpolate, Fit_method::approximate}) {
+    Brep_test_case c = brep_test_pf("fandisk_pmp.off", method);
+    BOOST_TEST(c.layout.t_junctions > 0u);
+    c.compare_mesh_volume = method == Fit_method::interpolate;  // least squares: 1.3 %
+    check_brep_read_back(c, c.continuity.g0.max <= 1e-9 * c.brep.diagonal);
+  }
+#endif
+}
+
+BOOST_AUTO_TEST_CASE(opencascade_reads_brep_open_shells) {
+#ifndef QUADPART_HAVE_OCCT
+  BOOST_TEST_MESSAGE("OpenCASCADE not found at configure time: B-rep files not read back");
+#else
+  // Components with boundary: one open shell each, its free edges the mesh boundary
+  // (halftunnel: 3 loops); a box and an open grid side by side give a solid and a shell.
+  Quad_mesh halftunnel = make_quad_mesh(read_real_mesh("halftunnel.off"));
+  Motorcycle_graph g = trace_motorcycle_graph(halftunnel);
+  Patch_layout L = compute_patch_layout(halftunnel, g);
+  if (!L.checks.all()) complete_layout(halftunnel, g, L, dihedral_angles(halftunnel));
+  const Brep_test_case c = brep_test_fit("halftunnel.off mcg", std::move(halftunnel), std::move(L), Fit_method::interpolate);
+  BOOST_TEST(c.boundary_loops == 3u);
+  check_brep_read_back(c, c.layout.t_junctions == 0 || c.continuity.g0.max <= 1e-9 * c.brep.diagonal);
+  Polygon_soup mixed = make_subdivided_box(3, Vec3(2, 2, 2));
+  internal::append_soup(mixed, make_open_grid(6, 4, 0.5, 0.5), Vec3(3, 0, 0));
+  for (Fit_method method : {Fit_method::interpolate, Fit_method::approximate}) {
+    const Brep_test_case m = brep_test_mcg("box and grid", mixed, method);
+    BOOST_TEST(m.brep.num_closed_shells() == 1u);
+    BOOST_TEST(m.brep.shells.size() == 2u);
+    check_brep_read_back(m, m.layout.t_junctions == 0);
+  }
 #endif
 }
 
