@@ -15,6 +15,7 @@
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_deviation_ply.h>
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_step.h>
@@ -188,6 +189,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Patch_surfaces fitted;
   Deviation_report deviation;
   Patch_continuity continuity;
+  Patch_brep brep;
   std::string method;
   if (fit && r.layout.checks.all()) {
     method = setup.get("fit").text;
@@ -199,6 +201,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
     continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces,
                                           Continuity_features{&theta, setup.tool.coverage.angle});
+    brep = make_patch_brep(m, r.layout, fitted);
   }
   auto t3 = Clock::now();
 
@@ -224,6 +227,13 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, deviation);
     f["continuity"] = continuity_json(continuity, true);
+    // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
+    f["brep"] = {{"vertices", brep.vertices.size()},
+                 {"edges", brep.edges.size()},
+                 {"faces", brep.faces.size()},
+                 {"closed_shells", brep.num_closed_shells()},
+                 {"open_shells", brep.shells.size() - brep.num_closed_shells()},
+                 {"boundary_edges", brep.num_boundary_edges()}};
     report["fit"] = f;
   }
   report["stages"] = r.stages;
@@ -234,8 +244,8 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   write_refinement(dir, in);
   write_layout_files(dir, m, L, ascii);
   if (fit && !fitted.surfaces.empty()) {
-    write_iges(dir + "/surfaces.igs", fitted.surfaces);
-    write_step(dir + "/surfaces.step", fitted.surfaces);
+    write_iges(dir + "/surfaces.igs", brep);
+    write_step(dir + "/surfaces.step", brep);
     write_deviation_ply(dir + "/deviation.ply", m, deviation);
   }
   write_json(dir + "/report.json", report);
