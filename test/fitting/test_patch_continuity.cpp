@@ -28,11 +28,13 @@ BOOST_AUTO_TEST_CASE(whole_shared_sides_are_g0_and_cube_edges_are_90_degrees) {
   BOOST_TEST(std::abs(c.g1_deg.rms - 90.0) < 1e-6);
 }
 
-BOOST_AUTO_TEST_CASE(t_junction_sides_have_a_gap_on_curved_meshes) {
+BOOST_AUTO_TEST_CASE(t_junction_sides_have_a_gap_on_curved_meshes_when_fitted_independently) {
   Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh("fandisk_pmp.off"));
   Patch_layout L = compute_patch_layout(m, trace_motorcycle_graph(m));
   BOOST_REQUIRE(L.t_junctions > 0u);
-  Patch_surfaces s = fit_bspline_patches(m, L);
+  Fit_options o;
+  o.boundaries = Fit_boundaries::independent;  // each patch on its own (today's shared curves close the gap)
+  Patch_surfaces s = fit_bspline_patches(m, L, o);
   Patch_continuity c = measure_patch_continuity(m, L, s.grids, s.surfaces);
   BOOST_TEST(c.shared_edges > 0u);
   BOOST_TEST(c.g0.max > 1e-9);             // sides that meet at T-junctions differ

@@ -37,6 +37,7 @@ std::vector<Shared_named_mesh> curved_meshes() {
 Fit_options approximate(bool share) {
   Fit_options o;
   o.method = Fit_method::approximate;
+  o.boundaries = Fit_boundaries::independent;  // whole shared sides only (fit_boundaries=independent)
   o.share_boundaries = share;
   return o;
 }

@@ -14,7 +14,8 @@
 //   defaults to it; the table's `interpolate` is the quad layouts' default.
 // - seed: bound by pf's path flipping only; QRG's seed (bimonotone) has no key, since
 //   it counts only with a non-default seed choice.
-// - fit_boundaries, g1, fit_tolerance: in the table, not built yet: no pipeline may bind them.
+// - g1, fit_tolerance: in the table, not built yet: no pipeline may bind them.
+// - fit_boundaries: bound by the quad layouts' fitting only (the table says "with --fit").
 // - features, refine: keys of the command-line tool (examples/quadpart/), not of a
 //   library pipeline; the tool's manual table test covers them.
 // The design table has no ranges: they are transcribed from what the algorithms accept
@@ -82,11 +83,14 @@ std::vector<Design_row> transcription() {
       // deviation: bi-monotone partitions are fitted by least squares only, see the file comment
       {"fit", {{"fit", "interpolate"}, {"fit_bimonotone", "approximate"}}, ""},
       {"control_ratio", {{"fit", "0.25"}, {"fit_bimonotone", "0.25"}}, "[1e-06, 1]"},
+      // deviation: the trimmed fit of bi-monotone partitions has no shared boundary lines
+      // yet (issue "Watertight CAD", item 3), so only the quad layouts' fitting binds it
+      {"fit_boundaries", {{"fit", "shared"}}, ""},
   };
 }
 
 // The table's keys that no pipeline binds yet (see the file comment).
-const std::vector<std::string> not_built = {"fit_boundaries", "g1", "fit_tolerance", "features", "refine"};
+const std::vector<std::string> not_built = {"g1", "fit_tolerance", "features", "refine"};
 
 template <class P, std::size_t... I>
 void check_stages(const P& p, std::index_sequence<I...>) {

@@ -19,11 +19,13 @@
 #define QUADPART_FITTING_APPROXIMATE_PATCH_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/internal/banded_solve.h>
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/point_grid.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -54,6 +56,11 @@ struct Approximation_options {
   //! i.e. the boundary row of the clamped control grid. Requires `Knot_form::clamped`;
   //! where two fixed sides meet their corner control points must agree.
   std::array<std::optional<std::vector<Vec3>>, 4> fixed_boundary;
+  //! Optional general clamped knot vectors (fitting/bspline_curve.h) on [0, U] and
+  //! [0, V]; they set the control grid size (knots − 4) and need `Knot_form::clamped`.
+  //! Data point (i, j) then sits at (i U / m, j V / n). Empty: the integer knots of the
+  //! knot form.
+  std::vector<double> knots_u, knots_v;
 };
 
 //! Control points along a side with `data_points` data points: max(minimum, round(ratio · data_points)).
@@ -80,6 +87,14 @@ inline std::vector<Cubic_basis> data_basis(int m, int c, Knot_form form) {
   return out;
 }
 
+//! Basis functions of a general clamped cubic at u_i = i U / m, i = 0 … m, U its domain end.
+inline std::vector<Cubic_basis> data_basis(int m, const std::vector<double>& knots) {
+  const double U = knots[knots.size() - 4];
+  std::vector<Cubic_basis> out(m + 1);
+  for (int i = 0; i <= m; ++i) out[i] = clamped_cubic_basis(knots, i == m ? U : i * U / m);
+  return out;
+}
+
 //! AᵀA + λ LᵀL (half-bandwidth 3).
 inline Band_matrix normal_matrix(const std::vector<Cubic_basis>& basis, int c, double lambda) {
   Band_matrix g(c, 3);
@@ -100,6 +115,13 @@ inline Band_matrix normal_matrix(const std::vector<Cubic_basis>& basis, int c, d
 //! side's count depends on its edge count only, so two patches that share a whole side
 //! choose the same count along it (what sharing its control points needs).
 inline std::pair<int, int> control_grid_size(int m, int n, const Approximation_options& options) {
+  if (!options.knots_u.empty() || !options.knots_v.empty()) {
+    auto count = [&](const std::vector<double>& k, int data_points) {
+      return k.empty() ? control_points_for(data_points, options.control_ratio, options.min_control_points)
+                       : static_cast<int>(k.size()) - 4;
+    };
+    return {count(options.knots_u, m + 1), count(options.knots_v, n + 1)};
+  }
   const int cu = options.control_points_u > 0 ? options.control_points_u
                                               : control_points_for(m + 1, options.control_ratio, options.min_control_points);
   const int cv = options.control_points_v > 0 ? options.control_points_v
@@ -171,9 +193,31 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
                               std::to_string(fixed[s]->size()) + " control points, the grid needs " + std::to_string(want));
   }
 
-  const std::vector<internal::Cubic_basis> bu = internal::data_basis(m, cu, options.knot_form);
-  const std::vector<internal::Cubic_basis> bv = internal::data_basis(n, cv, options.knot_form);
-  auto lambda = [&](int data_points, int c) { return internal::smoothing_weight(options.smoothing, data_points, c); };
+  const bool general = !options.knots_u.empty() || !options.knots_v.empty();
+  std::vector<double> ku = options.knots_u, kv = options.knots_v;
+  if (general) {
+    if (options.knot_form != Knot_form::clamped)
+      throw Invalid_parameter("approximate_patch: explicit knot vectors need Knot_form::clamped");
+    auto fill = [](std::vector<double>& k, int c) {
+      if (!k.empty()) return;
+      k.resize(static_cast<std::size_t>(c) + 4);
+      for (int r = 0; r < c + 4; ++r) k[r] = internal::cubic_knot(Knot_form::clamped, c, r);
+    };
+    fill(ku, cu);
+    fill(kv, cv);
+    internal::require_clamped_knots(ku, cu, "approximate_patch (u knots)");
+    internal::require_clamped_knots(kv, cv, "approximate_patch (v knots)");
+  }
+  const std::vector<internal::Cubic_basis> bu = general ? internal::data_basis(m, ku) : internal::data_basis(m, cu, options.knot_form);
+  const std::vector<internal::Cubic_basis> bv = general ? internal::data_basis(n, kv) : internal::data_basis(n, cv, options.knot_form);
+  // General knots may leave a span without data: a least smoothing keeps the system definite.
+  auto lambda = [&](int data_points, int c) {
+    const double w = internal::smoothing_weight(options.smoothing, data_points, c);
+    return general ? std::max(w, 1e-8 * data_points / c) : w;
+  };
+  auto surface = [&](std::vector<Vec3>&& D) {
+    return general ? Bspline_surface(ku, kv, std::move(D)) : Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  };
   const internal::Band_matrix gu = internal::normal_matrix(bu, cu, lambda(m + 1, cu));
   const internal::Band_matrix gv = internal::normal_matrix(bv, cv, lambda(n + 1, cv));
 
@@ -233,7 +277,7 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
         at(R, k, l) -= s;
       }
   }
-  if (u1 <= u0 || v1 <= v0) return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  if (u1 <= u0 || v1 <= v0) return surface(std::move(D));
 
   // Solve Gu_ff X Gv_ff = R_ff: along u for every column, then along v for every row.
   const std::size_t fu = u1 - u0, fv = v1 - v0;
@@ -244,7 +288,7 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
   internal::Band_cholesky(gv.block(v0, fv)).solve(X.data(), fu, fu, 1);
   for (std::size_t l = 0; l < fv; ++l)
     for (std::size_t k = 0; k < fu; ++k) at(D, static_cast<int>(k) + u0, static_cast<int>(l) + v0) = X[l * fu + k];
-  return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  return surface(std::move(D));
 }
 
 } // namespace quadpart

@@ -12,10 +12,16 @@
 //! v likewise. Both forms span the same spline space on the domain; `to_clamped()`
 //! converts exactly (knot insertion). Outside the domain, evaluation continues the
 //! polynomial of the nearest end span.
+//! - General clamped knots (`Knot_form::clamped`, given explicitly): any clamped cubic
+//!   knot vector per direction on [0, u_max] × [0, v_max] (fitting/bspline_curve.h),
+//!   what patches get when their boundary curves are pieces of curves fitted along whole
+//!   boundary lines (fitting/fit_boundary_curves.h). Surfaces built from a grid size keep
+//!   the integer knots above and evaluate exactly as before.
 #ifndef QUADPART_FITTING_BSPLINE_SURFACE_H
 #define QUADPART_FITTING_BSPLINE_SURFACE_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/internal/cubic_basis.h>
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/mesh/vec3.h>
@@ -53,13 +59,31 @@ public:
                               std::to_string(nu) + " x " + std::to_string(nv) + " grid");
     fill_knots();
   }
+  //! A clamped surface with general knot vectors (`knots_u.size() == nu + 4`, nu ≥ 4,
+  //! likewise v), both starting at 0; `control_points[l * nu + k]` is V_{k,l}.
+  //! \throws Invalid_parameter when a knot vector is not clamped, does not start at 0 or
+  //!         does not match the number of control points
+  Bspline_surface(std::vector<double> knots_u, std::vector<double> knots_v, std::vector<Vec3> control_points)
+      : nu_(static_cast<int>(knots_u.size()) - 4), nv_(static_cast<int>(knots_v.size()) - 4), form_(Knot_form::clamped),
+        general_(true), ctrl_(std::move(control_points)), knots_u_(std::move(knots_u)), knots_v_(std::move(knots_v)) {
+    internal::require_clamped_knots(knots_u_, nu_, "Bspline_surface (u knots)");
+    internal::require_clamped_knots(knots_v_, nv_, "Bspline_surface (v knots)");
+    if (knots_u_[3] != 0 || knots_v_[3] != 0)
+      throw Invalid_parameter("Bspline_surface: the parameter domain must start at (0, 0)");
+    if (ctrl_.size() != static_cast<std::size_t>(nu_) * static_cast<std::size_t>(nv_))
+      throw Invalid_parameter("Bspline_surface: " + std::to_string(ctrl_.size()) + " control points for a " +
+                              std::to_string(nu_) + " x " + std::to_string(nv_) + " grid");
+  }
 
   int num_control_points_u() const { return nu_; }
   int num_control_points_v() const { return nv_; }
   Knot_form knot_form() const { return form_; }
   //! Upper ends of the parameter domain [0, u_max] × [0, v_max].
-  double u_max() const { return nu_ - 3.0; }
-  double v_max() const { return nv_ - 3.0; }
+  double u_max() const { return general_ ? knots_u_[nu_] : nu_ - 3.0; }
+  double v_max() const { return general_ ? knots_v_[nv_] : nv_ - 3.0; }
+  //! True for explicitly given knot vectors (the constructor from knots), false for the
+  //! integer knots of `Knot_form` (which may still be written as general knots).
+  bool has_general_knots() const { return general_; }
 
   const std::vector<Vec3>& control_points() const { return ctrl_; }
   const Vec3& control_point(int k, int l) const { return ctrl_[static_cast<std::size_t>(l) * nu_ + k]; }
@@ -143,8 +167,40 @@ public:
     return out;
   }
 
+  //! The boundary curve on `side` as a curve of its own (clamped surfaces only: the
+  //! boundary row of control points with the knots along it).
+  //! \throws Invalid_parameter for the uniform form (call `to_clamped()` first)
+  Bspline_curve boundary_curve(Side side) const {
+    if (form_ != Knot_form::clamped) throw Invalid_parameter("Bspline_surface::boundary_curve: needs a clamped surface");
+    const bool along_v = side == Side::u_min || side == Side::u_max;
+    return Bspline_curve(along_v ? knots_v_ : knots_u_, boundary_control_points(side));
+  }
+
+  //! The same surface with the knot x inserted once in u (`in_u`) or in v (Boehm, row by
+  //! row; clamped surfaces only; the result has general knots).
+  //! \throws Invalid_parameter for the uniform form or x outside the open domain
+  Bspline_surface with_knot_inserted(bool in_u, double x) const {
+    if (form_ != Knot_form::clamped) throw Invalid_parameter("Bspline_surface::with_knot_inserted: needs a clamped surface");
+    if (!(x > 0 && x < (in_u ? u_max() : v_max())))
+      throw Invalid_parameter("Bspline_surface::with_knot_inserted: " + std::to_string(x) + " is not inside the domain");
+    const int rows = in_u ? nv_ : nu_, count = in_u ? nu_ : nv_;
+    std::vector<double> knots;
+    std::vector<Vec3> out(static_cast<std::size_t>(rows) * (count + 1)), line(count);
+    for (int r = 0; r < rows; ++r) {
+      for (int k = 0; k < count; ++k) line[k] = in_u ? control_point(k, r) : control_point(r, k);
+      std::vector<Vec3> p = line;
+      knots = in_u ? knots_u_ : knots_v_;
+      internal::insert_knot(knots, p, x);
+      for (int k = 0; k <= count; ++k)
+        out[in_u ? static_cast<std::size_t>(r) * (count + 1) + k : static_cast<std::size_t>(k) * nu_ + r] = p[k];
+    }
+    return in_u ? Bspline_surface(std::move(knots), knots_v_, std::move(out))
+                : Bspline_surface(knots_u_, std::move(knots), std::move(out));
+  }
+
 private:
   internal::Cubic_basis basis(double u, int c, const std::vector<double>& knots) const {
+    if (general_) return internal::clamped_cubic_basis(knots, u);
     return form_ == Knot_form::uniform ? internal::uniform_cubic_basis(u, c - 3)
                                        : internal::general_cubic_basis(knots.data(), u, c - 3);
   }
@@ -157,6 +213,7 @@ private:
 
   int nu_ = 0, nv_ = 0;
   Knot_form form_ = Knot_form::uniform;
+  bool general_ = false;
   std::vector<Vec3> ctrl_;
   std::vector<double> knots_u_, knots_v_;
 };

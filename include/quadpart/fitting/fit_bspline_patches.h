@@ -8,6 +8,8 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/approximate_patch.h>
+#include <quadpart/fitting/boundary_lines.h>
+#include <quadpart/fitting/fit_boundary_curves.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/point_grid.h>
@@ -16,13 +18,26 @@
 #include <quadpart/progress.h>
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <vector>
 
 namespace quadpart {
 
+//! How the boundary curves of neighbouring patches are made to agree.
+enum class Fit_boundaries {
+  //! Each boundary line fitted once as a curve and split at the patch corners on it
+  //! (fitting/fit_boundary_curves.h); every surface fitted with its four boundary
+  //! curves fixed, so neighbours share their boundary curves, T-junction sides included.
+  shared,
+  //! Every patch fitted on its own (`share_boundaries` still applies to least squares).
+  independent
+};
+
 struct Fit_options {
   Fit_method method = Fit_method::interpolate;
+  //! Key `fit_boundaries`.
+  Fit_boundaries boundaries = Fit_boundaries::shared;
   Interpolation_options interpolation;   //!< free ends by default (thesis 4.2.3)
   Approximation_options approximation;   //!< `control_ratio` and the other least-squares options
   //! `approximate` only: two patches that share a whole side (`find_shared_sides`: no
@@ -38,6 +53,9 @@ struct Fit_options {
   //! shared data points (two-stage blending makes a boundary curve depend on its side's
   //! data only), so the flag does not apply to them.
   bool share_boundaries = true;
+  //! `shared` only: knots of the two opposite boundary curves of a least-squares patch
+  //! closer than this (relative to the side's parameter length) are merged into one.
+  double knot_merge_tolerance = 1e-12;
   //! Called after every fitted patch (stage "fitting"; `done` of `total` patches).
   Progress_callback progress;
 };
@@ -48,6 +66,10 @@ struct Patch_surfaces {
   std::vector<Patch_grid> grids;
   std::vector<Bspline_surface> surfaces;
   std::vector<Shared_side> shared_sides;
+  //! `Fit_boundaries::shared`: the lines and their curves (the sides of every patch as
+  //! pieces of them); empty otherwise.
+  Boundary_lines lines;
+  Boundary_curves boundary_curves;
 };
 
 namespace internal {
@@ -60,6 +82,39 @@ inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t to
   e.detail = std::to_string(done) + " of " + std::to_string(total) + " patches";
   o.progress(e);
 }
+//! `Fit_boundaries::shared`: boundary curves first, then every surface with them fixed.
+inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& layout, const Fit_options& options,
+                                       const std::vector<Point_grid>& data, Patch_surfaces& out) {
+  const Approximation_options& ao = options.approximation;
+  if (options.method == Fit_method::approximate && ao.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("fit_bspline_patches: fit_boundaries=shared needs Knot_form::clamped approximation");
+  out.lines = compute_boundary_lines(m.topology, layout, out.grids);
+  Boundary_curve_options bo;
+  bo.method = options.method;
+  bo.end_condition = options.interpolation.end_condition;
+  bo.control_ratio = ao.control_ratio;
+  bo.min_control_points = ao.min_control_points;
+  bo.smoothing = ao.smoothing;
+  out.boundary_curves = fit_boundary_curves(m, out.lines, out.grids, bo);
+  for (std::size_t p = 0; p < data.size(); ++p) {
+    std::array<Bspline_curve, 4> b = out.boundary_curves.sides[p];
+    if (options.method == Fit_method::interpolate) {
+      out.surfaces.push_back(interpolate_patch(data[p], b, options.interpolation));
+    } else {
+      // Opposite sides get one knot vector, the union of theirs; it is the surface's.
+      make_compatible(b[2], b[3], options.knot_merge_tolerance * data[p].m);
+      make_compatible(b[0], b[1], options.knot_merge_tolerance * data[p].n);
+      Approximation_options po = ao;
+      po.control_points_u = po.control_points_v = 0;
+      po.knots_u = b[2].knots();
+      po.knots_v = b[0].knots();
+      for (int s = 0; s < 4; ++s) po.fixed_boundary[s] = b[s].control_points();
+      out.surfaces.push_back(approximate_patch(data[p], po));
+    }
+    report_fitted(options, out.surfaces.size(), data.size());
+  }
+}
+
 } // namespace internal
 
 //! Fits every patch of `layout`.
@@ -77,6 +132,11 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
   if (scale != 1) {
     Patch_surfaces r = fit_bspline_patches(internal::scaled_mesh(m, scale), layout, options);
     internal::unscale_surfaces(r.surfaces, scale, "fit_bspline_patches");
+    for (auto& sides : r.boundary_curves.sides)
+      for (Bspline_curve& c : sides)
+        for (Vec3& q : c.control_points()) q = internal::unscale(q, scale);
+    for (Bspline_curve& c : r.boundary_curves.lines)
+      for (Vec3& q : c.control_points()) q = internal::unscale(q, scale);
     return r;
   }
   Patch_surfaces out;
@@ -96,6 +156,10 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
     out.grids.push_back(std::move(g));
   }
   out.shared_sides = find_shared_sides(out.grids);
+  if (options.boundaries == Fit_boundaries::shared) {
+    internal::fit_with_shared_boundaries(m, layout, options, data, out);
+    return out;
+  }
   if (options.method == Fit_method::interpolate) {
     for (const Point_grid& d : data) {
       out.surfaces.push_back(interpolate_patch(d, options.interpolation));

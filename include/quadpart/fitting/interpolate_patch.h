@@ -26,10 +26,13 @@
 #ifndef QUADPART_FITTING_INTERPOLATE_PATCH_H
 #define QUADPART_FITTING_INTERPOLATE_PATCH_H
 
+#include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/internal/banded_solve.h>
 #include <quadpart/fitting/point_grid.h>
 
+#include <array>
+#include <string>
 #include <vector>
 
 namespace quadpart {
@@ -122,6 +125,102 @@ inline Bspline_surface interpolate_patch(const Point_grid& data, const Interpola
   // stage 2, columns: there the C_{i,·} are blended in j, all columns side by side.
   internal::blend_in_place(internal::blending_system(data.n, options.end_condition), V.data(), nu, nu);
   return Bspline_surface(static_cast<int>(nu), static_cast<int>(nv), std::move(V), Knot_form::uniform);
+}
+
+namespace internal {
+
+//! Interior knots of multiplicity 3 (C0 joints) of a clamped knot vector, as integers.
+inline std::vector<int> knot_joints(const std::vector<double>& t) {
+  std::vector<int> out;
+  for (std::size_t k = 4; k + 4 < t.size();) {
+    std::size_t j = k;
+    while (j + 4 < t.size() && t[j] == t[k]) ++j;
+    if (j - k >= 3) out.push_back(static_cast<int>(t[k]));
+    k = j;
+  }
+  return out;
+}
+
+//! The clamped control points of the cubic through P_0 … P_m, knots at the integers,
+//! blended with the end condition on every segment between the joints `cuts`
+//! (0, q_1, …, m) on its own and joined C0 there (m + 3 + 2 (cuts − 2) points).
+inline std::vector<Vec3> piecewise_interpolant(const std::vector<Vec3>& P, const std::vector<int>& cuts, End_condition end) {
+  std::vector<Vec3> out;
+  for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
+    const int a = cuts[q], b = cuts[q + 1];
+    std::vector<Vec3> x(static_cast<std::size_t>(b - a) + 3);
+    std::copy(P.begin() + a, P.begin() + b + 1, x.begin() + 1);
+    blend_in_place(blending_system(b - a, end), x.data(), 1, 1);
+    const std::vector<Vec3> c = uniform_to_clamped(x);
+    out.insert(out.end(), c.begin() + (q ? 1 : 0), c.end());
+  }
+  return out;
+}
+
+} // namespace internal
+
+//! The clamped bicubic B-spline on [0, m] × [0, n] with S(i, j) = P_{i,j} at every
+//! interior data point and the four given boundary curves (indexed by `Side`, in
+//! increasing parameter, clamped cubics with knots at the integers of [0, m] or [0, n]
+//! through the side's data points, possibly with C0 joints (knots of multiplicity 3):
+//! pieces of curves fitted along whole boundary lines, fitting/fit_boundary_curves.h).
+//! Opposite boundary curves are first given one knot vector (the union of their knots);
+//! a joint of either becomes a C0 joint of the surface. Two-stage blending as
+//! `interpolate_patch`, on every segment between joints on its own: the interior rows
+//! are blended with the end condition, the rows j = 0 and j = n are the v boundary
+//! curves; then the columns of row control points, whose first and last entries are the
+//! boundary curves' control points, are blended the same way, except the outer two,
+//! which are the u boundary curves. Integer knots (as `Knot_form::clamped`) when there is
+//! no joint, general knots otherwise.
+//! \pre the corner control points of adjacent boundary curves are equal
+//! \throws Invalid_parameter on a malformed grid or boundary curves of the wrong size
+inline Bspline_surface interpolate_patch(const Point_grid& data, std::array<Bspline_curve, 4> boundary,
+                                         const Interpolation_options& options = {}) {
+  internal::require_grid(data.m, data.n, data.points.size(), "interpolate_patch");
+  const int m = data.m, n = data.n;
+  for (int s = 0; s < 4; ++s) {
+    const double L = s < 2 ? n : m;
+    if (boundary[s].num_control_points() < 4 || boundary[s].domain_min() != 0 || boundary[s].domain_max() != L)
+      throw Invalid_parameter("interpolate_patch: boundary curve " + std::to_string(s) + " is not a cubic on [0, " +
+                              std::to_string(static_cast<int>(L)) + "]");
+  }
+  make_compatible(boundary[2], boundary[3], 0);
+  make_compatible(boundary[0], boundary[1], 0);
+  std::vector<int> cu = internal::knot_joints(boundary[2].knots()), cv = internal::knot_joints(boundary[0].knots());
+  const bool joints = !cu.empty() || !cv.empty();
+  cu.insert(cu.begin(), 0), cu.push_back(m);
+  cv.insert(cv.begin(), 0), cv.push_back(n);
+  const int nu = m + 3 + 2 * (static_cast<int>(cu.size()) - 2), nv = n + 3 + 2 * (static_cast<int>(cv.size()) - 2);
+  if (boundary[2].num_control_points() != nu || boundary[0].num_control_points() != nv)
+    throw Invalid_parameter("interpolate_patch: the boundary curves do not have their knots at the integers");
+  // Rows (clamped in u): C[j * nu + k].
+  std::vector<Vec3> C(static_cast<std::size_t>(nu) * (n + 1)), row(m + 1), col(n + 1);
+  for (int j = 0; j <= n; ++j) {
+    std::vector<Vec3> r;
+    if (j == 0 || j == n) {
+      r = boundary[j == 0 ? 2 : 3].control_points();
+    } else {
+      for (int i = 0; i <= m; ++i) row[i] = data(i, j);
+      r = internal::piecewise_interpolant(row, cu, options.end_condition);
+    }
+    std::copy(r.begin(), r.end(), C.begin() + static_cast<std::ptrdiff_t>(j) * nu);
+  }
+  // Columns (clamped in v).
+  std::vector<Vec3> V(static_cast<std::size_t>(nu) * nv);
+  for (int k = 0; k < nu; ++k) {
+    std::vector<Vec3> out;
+    if (k == 0 || k == nu - 1) {
+      out = boundary[k == 0 ? 0 : 1].control_points();
+    } else {
+      for (int j = 0; j <= n; ++j) col[j] = C[static_cast<std::size_t>(j) * nu + k];
+      out = internal::piecewise_interpolant(col, cv, options.end_condition);
+      out.front() = C[k];
+      out.back() = C[static_cast<std::size_t>(n) * nu + k];
+    }
+    for (int l = 0; l < nv; ++l) V[static_cast<std::size_t>(l) * nu + k] = out[l];
+  }
+  if (!joints) return Bspline_surface(nu, nv, std::move(V), Knot_form::clamped);
+  return Bspline_surface(boundary[2].knots(), boundary[0].knots(), std::move(V));
 }
 
 } // namespace quadpart

@@ -2,7 +2,7 @@
 //! Fitting stages (concept `PipelineStage`): the last stage of every pipeline that wants
 //! CAD surfaces.
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
-//!   `control_ratio`), the deviation both ways and G0/G1 across patch boundaries;
+//!   `control_ratio`, `fit_boundaries`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
 //!   partition (3.7; key `control_ratio`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
@@ -38,7 +38,13 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
         {{"fit", "", "-", 0, 0, "B-spline fitting method"},
          &Fit_options::method,
          {{"interpolate", Fit_method::interpolate}, {"approximate", Fit_method::approximate}}},
-        {internal::control_ratio_info(), &Fit_options::approximation, &Approximation_options::control_ratio}};
+        {internal::control_ratio_info(), &Fit_options::approximation, &Approximation_options::control_ratio},
+        {{"fit_boundaries", "", "-", 0, 0,
+          "shared: each boundary line fitted once and split at the patch corners on it, surfaces fitted with "
+          "their boundary curves fixed (neighbours meet exactly, T-junction sides included); independent: each "
+          "patch on its own"},
+         &Fit_options::boundaries,
+         {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}}};
     return b;
   }
   void check() const {}

@@ -63,12 +63,11 @@ inline double cubic_knot(Knot_form form, int c, int k) {
   return static_cast<double>(std::clamp(k - 3, 0, c - 3));
 }
 
-//! The basis on the span of u for any knot vector `t` (flat, c + 4 knots) whose span
-//! k + 3 is [k, k+1]: the triangular Cox–de Boor scheme with derivatives.
-inline Cubic_basis general_cubic_basis(const double* t, double u, int L) {
+//! The basis on knot span s ([t_s, t_{s+1}], non-empty) of any cubic knot vector `t`:
+//! the functions of control points s − 3 … s.
+inline Cubic_basis general_cubic_basis_at(const double* t, double u, int s) {
   Cubic_basis b;
-  const int k = cubic_span(u, L), s = k + 3;
-  b.first = k;
+  b.first = s - 3;
   // ndu[j][r] (r < j): knot differences; ndu[r][j] (r ≤ j): basis of degree j.
   double ndu[4][4], left[4], right[4];
   ndu[0][0] = 1;
@@ -114,6 +113,12 @@ inline Cubic_basis general_cubic_basis(const double* t, double u, int L) {
     b.N[2][r] *= 6;
   }
   return b;
+}
+
+//! The basis on the span of u for any knot vector `t` (flat, c + 4 knots) whose span
+//! k + 3 is [k, k+1]: the triangular Cox–de Boor scheme with derivatives.
+inline Cubic_basis general_cubic_basis(const double* t, double u, int L) {
+  return general_cubic_basis_at(t, u, cubic_span(u, L) + 3);
 }
 
 //! Inserts the knot `x` (inside the domain, ends included) once into the cubic curve
