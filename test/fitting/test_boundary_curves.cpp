@@ -185,21 +185,61 @@ BOOST_AUTO_TEST_CASE(every_patch_side_lies_on_one_line) {
       const Patch_layout L = compute_patch_layout(m, trace_motorcycle_graph(m));
       std::vector<Patch_grid> grids;
       for (const Patch& p : L.patches) grids.push_back({p.a, p.b, p.vertices});
-      const Boundary_lines lines = compute_boundary_lines(m.topology, L, grids);
+      const Boundary_lines lines = compute_boundary_lines(m, L, grids);
       const Layout_graph g = compute_layout_graph(m.topology, L);
       BOOST_TEST(lines.lines.size() <= g.num_chains());
       if (L.t_junctions > 0) BOOST_TEST(lines.lines.size() < g.num_chains());  // T-junctions join chains
       for (std::size_t p = 0; p < grids.size(); ++p)
         for (int s = 0; s < 4; ++s) {
-          const Side_on_line& so = lines.sides[p][s];
-          BOOST_REQUIRE(so.line != null_index);
+          const Side_pieces& sp = lines.sides[p][s];
+          const std::vector<index_t> v = side_vertices(grids[p], static_cast<Side>(s));
+          // No extraordinary vertex inside a side here: every side is a range of one line.
+          BOOST_TEST_REQUIRE(sp.pieces.size() == 1u);
+          const Side_on_line& so = sp.pieces.front();
+          BOOST_TEST(so.from == 0);
+          BOOST_TEST(so.to == static_cast<int>(v.size()) - 1);
           const Boundary_line& line = lines.lines[so.line];
-          std::vector<index_t> v = side_vertices(grids[p], static_cast<Side>(s));
-          if (so.reversed) std::reverse(v.begin(), v.end());
-          BOOST_TEST(std::vector<index_t>(line.vertices.begin() + so.first, line.vertices.begin() + so.last + 1) == v);
+          std::vector<index_t> on_line(line.vertices.begin() + so.first, line.vertices.begin() + so.last + 1);
+          if (so.reversed) std::reverse(on_line.begin(), on_line.end());
+          BOOST_TEST(on_line == v);
           BOOST_TEST(std::binary_search(line.splits.begin(), line.splits.end(), so.first));
           BOOST_TEST(std::binary_search(line.splits.begin(), line.splits.end(), so.last));
         }
+    }
+  }
+}
+
+// On real meshes a side may pass through an extraordinary vertex that another side
+// passes through too (pf layouts), and lines may be closed: the pieces still cover
+// every side, in order, each a range of its line.
+BOOST_AUTO_TEST_CASE(side_pieces_cover_every_side_on_real_meshes) {
+  for (const char* name : {"fandisk_pmp.off", "olympic.obj"}) {
+    BOOST_TEST_CONTEXT(name) {
+      const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(name));
+      const Path_flipping_partition pf = partition_path_flipping(m);
+      std::vector<Patch_grid> grids;
+      for (const Patch& p : pf.layout.patches) grids.push_back({p.a, p.b, p.vertices});
+      const Boundary_lines lines = compute_boundary_lines(m, pf.layout, grids);
+      std::size_t several = 0;
+      for (std::size_t p = 0; p < grids.size(); ++p)
+        for (int s = 0; s < 4; ++s) {
+          const Side_pieces& sp = lines.sides[p][s];
+          const std::vector<index_t> v = side_vertices(grids[p], static_cast<Side>(s));
+          BOOST_TEST_REQUIRE(sp.assigned());
+          several += sp.pieces.size() > 1;
+          int at = 0;
+          for (const Side_on_line& so : sp.pieces) {
+            BOOST_TEST(so.from == at);
+            BOOST_TEST(so.to - so.from == so.last - so.first);
+            at = so.to;
+            const Boundary_line& line = lines.lines[so.line];
+            std::vector<index_t> on_line(line.vertices.begin() + so.first, line.vertices.begin() + so.last + 1);
+            if (so.reversed) std::reverse(on_line.begin(), on_line.end());
+            BOOST_TEST((on_line == std::vector<index_t>(v.begin() + so.from, v.begin() + so.to + 1)));
+          }
+          BOOST_TEST(at == static_cast<int>(v.size()) - 1);
+        }
+      BOOST_TEST(several > 0u);  // both meshes have sides through a shared extraordinary vertex
     }
   }
 }
@@ -236,7 +276,7 @@ BOOST_AUTO_TEST_CASE(shared_boundaries_close_t_junction_gaps_on_generated_meshes
 
 BOOST_AUTO_TEST_CASE(shared_boundaries_are_g0_on_shared_meshes) {
   // pf layouts (T-junctions) of real meshes, both fitting methods.
-  for (const char* name : {"fandisk_pmp.off", "halftunnel.off"}) {
+  for (const char* name : {"fandisk_pmp.off", "halftunnel.off", "olympic.obj"}) {
     const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(name));
     const Path_flipping_partition pf = partition_path_flipping(m);
     BOOST_REQUIRE(pf.layout.checks.all());

@@ -38,7 +38,8 @@ using namespace quadpart_test;
 
 namespace {
 
-// Interpolated (uniform form) and approximated (clamped form) patches of a wavy sheet.
+// Interpolated (uniform form) and approximated (clamped form, integer and general knots)
+// patches of a wavy sheet.
 std::vector<Bspline_surface> test_surfaces(bool include_clamped) {
   std::vector<Bspline_surface> out;
   for (int p = 0; p < 3; ++p) {
@@ -54,6 +55,11 @@ std::vector<Bspline_surface> test_surfaces(bool include_clamped) {
       o.control_points_u = 4 + p;
       o.control_points_v = 5;
       out.push_back(approximate_patch(g, o));
+      // general clamped knots (fit_boundaries=shared): uneven spacing and a C0 joint
+      Approximation_options k;
+      k.knots_u = {0, 0, 0, 0, 0.7 + 0.1 * p, 1.9, 1.9, 1.9, 2.4, 3 + p, 3 + p, 3 + p, 3 + p};
+      k.knots_v = {0, 0, 0, 0, 1.25, 1.5, 2, 2, 2, 2};
+      out.push_back(approximate_patch(g, k));
     }
   }
   return out;

@@ -136,6 +136,79 @@ inline double smoothing_weight(double smoothing, int data_points, int c) {
   return w * data_points / c;
 }
 
+//! Least squares with all four boundary rows of the control grid `D` fixed (general
+//! knots `ku`, `kv`, bases `bu`, `bv` at the data parameters): the interior starts as the
+//! discrete Coons net of the boundary rows (bilinear blend at the Greville abscissae),
+//! then the correction X (zero on the boundary) minimising ‖A X Bᵀ − (P − A D Bᵀ)‖² is
+//! added, solved as (A_fᵀA_f + μ) X (B_fᵀB_f + μ) = A_fᵀ (P − A D Bᵀ) B_f on the free
+//! block with a ridge μ = 0.01 · data / controls (and the second-difference term when
+//! `smoothing` > 0). Control points that the data reach weakly or not at all (thin
+//! patches, short spans between the knots of the two opposite sides) stay near the Coons
+//! net instead of taking the amplified values of a nearly singular system (with μ =
+//! 1e-8 the pf fit of gargoyle_quadriflow deviated 4 times more in RMS).
+inline std::vector<Vec3> coons_and_correction(const Point_grid& data, const std::vector<double>& ku,
+                                              const std::vector<double>& kv, const std::vector<Cubic_basis>& bu,
+                                              const std::vector<Cubic_basis>& bv, std::vector<Vec3> D, double smoothing) {
+  const int m = data.m, n = data.n, cu = static_cast<int>(ku.size()) - 4, cv = static_cast<int>(kv.size()) - 4;
+  auto at = [&](int k, int l) -> Vec3& { return D[static_cast<std::size_t>(l) * cu + k]; };
+  auto greville = [](const std::vector<double>& t, int k) {
+    const double U = t[t.size() - 4];
+    return (t[k + 1] + t[k + 2] + t[k + 3]) / (3 * U);
+  };
+  const Vec3 c00 = at(0, 0), c10 = at(cu - 1, 0), c01 = at(0, cv - 1), c11 = at(cu - 1, cv - 1);
+  for (int l = 1; l + 1 < cv; ++l) {
+    const double t = greville(kv, l);
+    for (int k = 1; k + 1 < cu; ++k) {
+      const double s = greville(ku, k);
+      at(k, l) = (1 - t) * at(k, 0) + t * at(k, cv - 1) + (1 - s) * at(0, l) + s * at(cu - 1, l) -
+                 ((1 - s) * (1 - t) * c00 + s * (1 - t) * c10 + (1 - s) * t * c01 + s * t * c11);
+    }
+  }
+  if (cu <= 2 || cv <= 2) return D;
+  // Residual of the Coons net at the data points, then R = Aᵀ residual B on the free block.
+  std::vector<Vec3> T(static_cast<std::size_t>(m + 1) * cv), res(static_cast<std::size_t>(m + 1) * (n + 1));
+  for (int l = 0; l < cv; ++l)
+    for (int i = 0; i <= m; ++i) {
+      Vec3 x;
+      for (int a = 0; a < 4; ++a) x += bu[i].N[0][a] * at(bu[i].first + a, l);
+      T[static_cast<std::size_t>(l) * (m + 1) + i] = x;
+    }
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= m; ++i) {
+      Vec3 x;
+      for (int b = 0; b < 4; ++b) x += bv[j].N[0][b] * T[static_cast<std::size_t>(bv[j].first + b) * (m + 1) + i];
+      res[static_cast<std::size_t>(j) * (m + 1) + i] = data(i, j) - x;
+    }
+  const int fu = cu - 2, fv = cv - 2;
+  std::vector<Vec3> W(static_cast<std::size_t>(m + 1) * fv), X(static_cast<std::size_t>(fu) * fv);
+  for (int j = 0; j <= n; ++j)
+    for (int b = 0; b < 4; ++b) {
+      const int l = bv[j].first + b - 1;
+      if (l < 0 || l >= fv) continue;
+      for (int i = 0; i <= m; ++i)
+        W[static_cast<std::size_t>(l) * (m + 1) + i] += bv[j].N[0][b] * res[static_cast<std::size_t>(j) * (m + 1) + i];
+    }
+  for (int l = 0; l < fv; ++l)
+    for (int i = 0; i <= m; ++i)
+      for (int a = 0; a < 4; ++a) {
+        const int k = bu[i].first + a - 1;
+        if (k < 0 || k >= fu) continue;
+        X[static_cast<std::size_t>(l) * fu + k] += bu[i].N[0][a] * W[static_cast<std::size_t>(l) * (m + 1) + i];
+      }
+  auto free_normal = [&](const std::vector<Cubic_basis>& b, int c, int data_points) {
+    const double lambda = smoothing > 0 ? smoothing_weight(smoothing, data_points, c) : 0.0;
+    Band_matrix g = normal_matrix(b, c, lambda).block(1, static_cast<std::size_t>(c) - 2);
+    const double mu = 1e-2 * data_points / c;
+    for (std::size_t i = 0; i < g.size(); ++i) g.at(i, i) += mu;
+    return g;
+  };
+  Band_cholesky(free_normal(bu, cu, m + 1)).solve(X.data(), fv, 1, fu);
+  Band_cholesky(free_normal(bv, cv, n + 1)).solve(X.data(), fu, fu, 1);
+  for (int l = 0; l < fv; ++l)
+    for (int k = 0; k < fu; ++k) at(k + 1, l + 1) += X[static_cast<std::size_t>(l) * fu + k];
+  return D;
+}
+
 //! Least-squares clamped cubic curve with c control points through the end points of
 //! `points` (its first and last control points are `points.front()` and `points.back()`),
 //! data point i at u_i = i (c − 3) / m like one row of `approximate_patch`, with the
@@ -262,6 +335,8 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
       if (fixed[2]) put(k, 0, (*fixed[2])[k]);
       if (fixed[3]) put(k, cv - 1, (*fixed[3])[k]);
     }
+    if (general && fixed[0] && fixed[1] && fixed[2] && fixed[3])
+      return surface(internal::coons_and_correction(data, ku, kv, bu, bv, std::move(D), options.smoothing));
     // R -= Gu D0 Gv on the free block.
     std::vector<Vec3> W(D.size());
     for (int k = 0; k < cu; ++k)

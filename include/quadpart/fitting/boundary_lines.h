@@ -6,11 +6,15 @@
 //! A line is a maximal run of chains of the layout graph (layout/layout_graph.h) that
 //! continues straight on through the nodes where that is possible: T-junctions (the
 //! through side), X-junctions, and any node that a patch side passes through (an
-//! extraordinary vertex inside a side). A patch side is then a contiguous sub-range of
-//! one line, except where two sides pass through one extraordinary vertex along a
-//! common chain (a valence-5 vertex with three boundary edges): only one of them can
-//! continue there, the other is made of pieces of two lines meeting at that vertex
-//! (`Side_pieces` with more than one piece). A closed line (around a handle or a
+//! extraordinary vertex inside a side), as long as the mesh edges there turn by less
+//! than `max_turn_deg` (a smooth curve fitted across a sharp bend rings: with 180°,
+//! interpolation on drillhole deviates 15 % more in RMS than patch by patch, with 25°
+//! at most 6 % on the shared meshes). A patch side is then a contiguous sub-range of one
+//! line, except at such a bend, and where two sides pass through one extraordinary
+//! vertex along a common chain (a valence-5 vertex with three boundary edges; only one
+//! of them can continue there): such a side is made of pieces of two lines that meet at
+//! that vertex (`Side_pieces` with more than one piece; the side's curve has a C0 joint
+//! there). A closed line (around a handle or a
 //! cylinder) is opened at a corner that no side passes over when there is one, else at
 //! the corner the fewest sides pass over; those sides are split there in two pieces.
 #ifndef QUADPART_FITTING_BOUNDARY_LINES_H
@@ -23,6 +27,7 @@
 #include <quadpart/layout/patch_layout.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <utility>
 #include <vector>
@@ -81,8 +86,16 @@ inline index_t halfedge_between(const Quad_topology& t, index_t v, index_t w) {
 
 //! The lines of `layout` (structured patches, grids as in `Patch::vertices`).
 //! Deterministic: lines are numbered by their first chain in chain order.
-inline Boundary_lines compute_boundary_lines(const Quad_topology& t, const Patch_layout& layout,
-                                             const std::vector<Patch_grid>& grids) {
+inline Boundary_lines compute_boundary_lines(const Quad_mesh& mesh, const Patch_layout& layout,
+                                             const std::vector<Patch_grid>& grids, double max_turn_deg = 25) {
+  const Quad_topology& t = mesh.topology;
+  // Does the polyline turn by less than max_turn_deg from halfedge a (arriving) to b (leaving)?
+  const double cos_max = std::cos(max_turn_deg * M_PI / 180);
+  auto smooth = [&](index_t a, index_t b) {
+    const Vec3 d0 = mesh.points[t.target(a)] - mesh.points[t.origin(a)], d1 = mesh.points[t.target(b)] - mesh.points[t.origin(b)];
+    const double l = norm(d0) * norm(d1);
+    return l > 0 && dot(d0, d1) >= cos_max * l;
+  };
   const Layout_graph g = compute_layout_graph(t, layout);
   const std::size_t nc = g.chains.size();
   // Chain ends 2c (at first_node) and 2c + 1 (at last_node); partner end on the same line.
@@ -109,7 +122,7 @@ inline Boundary_lines compute_boundary_lines(const Quad_topology& t, const Patch
         if (g.vertex_node[v[k]] == null_index) continue;
         const index_t h0 = internal::halfedge_between(t, v[k - 1], v[k]), h1 = internal::halfedge_between(t, v[k], v[k + 1]);
         if (h0 == null_index || h1 == null_index) continue;
-        link(end_at(t.edge(h0), v[k]), end_at(t.edge(h1), v[k]));
+        if (smooth(h0, h1)) link(end_at(t.edge(h0), v[k]), end_at(t.edge(h1), v[k]));
       }
     }
   // Straight on through the remaining nodes (T- and X-junctions).
@@ -121,6 +134,7 @@ inline Boundary_lines compute_boundary_lines(const Quad_topology& t, const Patch
       const index_t arrive = end ? ch.halfedges.back() : t.twin(ch.halfedges.front());
       const index_t s = t.straight(arrive);
       if (s == null_index || !layout.edge_is_patch_boundary[t.edge(s)]) continue;
+      if (!smooth(arrive, s)) continue;
       link(me, end_at(t.edge(s), t.target(arrive)));
     }
 

@@ -11,12 +11,15 @@
 //!   the uniform control points C_a … C_{b+2}: knots 0, …, b − a, as the clamped form of a
 //!   patch surface.
 //! - Approximation: least squares with max(min, round(control_ratio · (L + 1))) uniform
-//!   clamped knots along a line of L edges (vertex i at t_i = i (c − 3) / L, like
-//!   `approximate_patch`), plus a knot at every interior corner (uniform knots closer
-//!   than 0.2 spans to it give way), through the line's end vertices and its corner
-//!   vertices (equality constraints, so that the lines crossing at a corner meet there).
-//!   Splitting at a corner raises its knot to multiplicity 3; the pieces have non-uniform
-//!   knots, mapped to the side's grid parameter [0, m].
+//!   clamped control points along a line of L edges (vertex i at t_i = i (c − 3) / L, like
+//!   `approximate_patch`) through the line's end vertices, plus a small C2 correction
+//!   (the natural cubic spline with knots at the corners through the residuals there), so
+//!   that the line passes through every corner vertex on it and the lines crossing at a
+//!   corner meet there. (Interpolation constraints at the corners inside the least
+//!   squares were tried: where corners are dense the tangents of the data-free spans are
+//!   ill-determined and the curve oscillates.) Splitting at a corner raises its knot to
+//!   multiplicity 3; the pieces have non-uniform knots, mapped to the side's grid
+//!   parameter [0, m].
 //! Side ends are set to the corner vertices exactly, so corners shared by several
 //! curves coincide bit for bit.
 #ifndef QUADPART_FITTING_FIT_BOUNDARY_CURVES_H
@@ -31,6 +34,8 @@
 #include <quadpart/fitting/point_grid.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <array>
@@ -94,7 +99,9 @@ inline Bspline_curve approximating_line(const std::vector<Vec3>& P, const std::v
   // Normal equations AᵀA + λ LᵀL of the data, as approximate_boundary_curve.
   std::vector<Cubic_basis> basis(L + 1);
   for (int i = 0; i <= L; ++i) basis[i] = clamped_cubic_basis(knots, line_parameter(i, L, c));
-  const Band_matrix g = normal_matrix(basis, n, std::max(smoothing_weight(smoothing, L + 1, n), 1e-8 * (L + 1) / n));
+  // A least smoothing: where corners are dense, knots sit at data points that are
+  // interpolated, and the tangents of those spans are seen by the data only weakly.
+  const Band_matrix g = normal_matrix(basis, n, std::max(smoothing_weight(smoothing, L + 1, n), 1e-3 * (L + 1) / n));
   std::vector<Vec3> D(n), R(n);
   for (int i = 0; i <= L; ++i)
     for (int a = 0; a < 4; ++a) R[basis[i].first + a] += basis[i].N[0][a] * P[i];

@@ -56,6 +56,10 @@ struct Fit_options {
   //! `shared` only: knots of the two opposite boundary curves of a least-squares patch
   //! closer than this (relative to the side's parameter length) are merged into one.
   double knot_merge_tolerance = 1e-12;
+  //! `shared` only: boundary lines continue through a node only where the mesh edges
+  //! turn by less than this (degrees; fitting/boundary_lines.h), else the curves meet
+  //! there with a C0 joint.
+  double line_turn_angle = 25;
   //! Called after every fitted patch (stage "fitting"; `done` of `total` patches).
   Progress_callback progress;
 };
@@ -88,7 +92,7 @@ inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& l
   const Approximation_options& ao = options.approximation;
   if (options.method == Fit_method::approximate && ao.knot_form != Knot_form::clamped)
     throw Invalid_parameter("fit_bspline_patches: fit_boundaries=shared needs Knot_form::clamped approximation");
-  out.lines = compute_boundary_lines(m.topology, layout, out.grids);
+  out.lines = compute_boundary_lines(m, layout, out.grids, options.line_turn_angle);
   Boundary_curve_options bo;
   bo.method = options.method;
   bo.end_condition = options.interpolation.end_condition;

@@ -141,20 +141,22 @@ inline std::vector<int> knot_joints(const std::vector<double>& t) {
   return out;
 }
 
-//! The clamped control points of the cubic through P_0 … P_m, knots at the integers,
-//! blended with the end condition on every segment between the joints `cuts`
-//! (0, q_1, …, m) on its own and joined C0 there (m + 3 + 2 (cuts − 2) points).
-inline std::vector<Vec3> piecewise_interpolant(const std::vector<Vec3>& P, const std::vector<int>& cuts, End_condition end) {
-  std::vector<Vec3> out;
-  for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
-    const int a = cuts[q], b = cuts[q + 1];
-    std::vector<Vec3> x(static_cast<std::size_t>(b - a) + 3);
-    std::copy(P.begin() + a, P.begin() + b + 1, x.begin() + 1);
-    blend_in_place(blending_system(b - a, end), x.data(), 1, 1);
-    const std::vector<Vec3> c = uniform_to_clamped(x);
-    out.insert(out.end(), c.begin() + (q ? 1 : 0), c.end());
-  }
-  return out;
+//! The clamped control points of the cubic through P_0 … P_m with knots at the integers
+//! (blended with the end condition), with the interior joints of `cuts` (0, q_1, …, m)
+//! inserted twice more so that the curve lies in the space of the boundary curves with
+//! C0 joints there (m + 3 + 2 (cuts − 2) points; the curve itself stays C2).
+inline std::vector<Vec3> interpolant_with_joints(const std::vector<Vec3>& P, const std::vector<int>& cuts, End_condition end) {
+  const int m = static_cast<int>(P.size()) - 1;
+  std::vector<Vec3> x(P.size() + 2);
+  std::copy(P.begin(), P.end(), x.begin() + 1);
+  blend_in_place(blending_system(m, end), x.data(), 1, 1);
+  std::vector<Vec3> c = uniform_to_clamped(x);
+  if (cuts.size() <= 2) return c;
+  std::vector<double> t(c.size() + 4);
+  for (std::size_t k = 0; k < t.size(); ++k) t[k] = cubic_knot(Knot_form::clamped, static_cast<int>(c.size()), static_cast<int>(k));
+  for (std::size_t q = 1; q + 1 < cuts.size(); ++q)
+    for (int r = 0; r < 2; ++r) insert_knot(t, c, cuts[q]);
+  return c;
 }
 
 } // namespace internal
@@ -165,8 +167,9 @@ inline std::vector<Vec3> piecewise_interpolant(const std::vector<Vec3>& P, const
 //! through the side's data points, possibly with C0 joints (knots of multiplicity 3):
 //! pieces of curves fitted along whole boundary lines, fitting/fit_boundary_curves.h).
 //! Opposite boundary curves are first given one knot vector (the union of their knots);
-//! a joint of either becomes a C0 joint of the surface. Two-stage blending as
-//! `interpolate_patch`, on every segment between joints on its own: the interior rows
+//! a joint of either becomes a knot of multiplicity 3 of the surface. Two-stage blending
+//! as `interpolate_patch` (each row and column one C2 interpolant, with the joints
+//! inserted as knots, so the surface is C0 along a joint only near a kinked side): the interior rows
 //! are blended with the end condition, the rows j = 0 and j = n are the v boundary
 //! curves; then the columns of row control points, whose first and last entries are the
 //! boundary curves' control points, are blended the same way, except the outer two,
@@ -201,7 +204,7 @@ inline Bspline_surface interpolate_patch(const Point_grid& data, std::array<Bspl
       r = boundary[j == 0 ? 2 : 3].control_points();
     } else {
       for (int i = 0; i <= m; ++i) row[i] = data(i, j);
-      r = internal::piecewise_interpolant(row, cu, options.end_condition);
+      r = internal::interpolant_with_joints(row, cu, options.end_condition);
     }
     std::copy(r.begin(), r.end(), C.begin() + static_cast<std::ptrdiff_t>(j) * nu);
   }
@@ -213,7 +216,7 @@ inline Bspline_surface interpolate_patch(const Point_grid& data, std::array<Bspl
       out = boundary[k == 0 ? 0 : 1].control_points();
     } else {
       for (int j = 0; j <= n; ++j) col[j] = C[static_cast<std::size_t>(j) * nu + k];
-      out = internal::piecewise_interpolant(col, cv, options.end_condition);
+      out = internal::interpolant_with_joints(col, cv, options.end_condition);
       out.front() = C[k];
       out.back() = C[static_cast<std::size_t>(n) * nu + k];
     }
