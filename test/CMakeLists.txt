@@ -63,7 +63,8 @@ if(QUADPART_FAST_BUILD)
 endif()
 
 # OpenCASCADE reads the exported IGES/STEP files back (test-only, optional; Debian
-# libocct-data-exchange-dev). Its headers are used in test/fitting/test_cad_export.cpp only.
+# libocct-data-exchange-dev). Its headers are used in test/fitting/test_cad_export.cpp,
+# test/fitting/occt_brep_checks.h and the checker test/tools/occt_check.cpp only.
 # The toolkits are linked by file: Debian's OCCT targets also name libtbb.so, which only
 # libtbb-dev ships, although the shared libraries need the runtime library alone.
 find_package(OpenCASCADE CONFIG QUIET)

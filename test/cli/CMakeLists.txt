@@ -67,6 +67,10 @@ if(TARGET quadpart_occt_check)
     add_test(NAME cli_cad_brep_${stem}_${pipeline}_${method} COMMAND ${CMAKE_COMMAND} -DQP=${QP}
       -DCHECK=$<TARGET_FILE:quadpart_occt_check> -DMESH=${QUADPART_DATA_DIR}/${mesh} -DPIPELINE=${pipeline}
       -DMETHOD=${method} -DOUT=${OUT}/cad_${stem}_${pipeline}_${method} -P ${CMAKE_CURRENT_SOURCE_DIR}/cad_brep.cmake)
+    if("address" IN_LIST QUADPART_SANITIZE)  # OCCT's exit-time singletons, as for the suites
+      set_tests_properties(cli_cad_brep_${stem}_${pipeline}_${method} PROPERTIES ENVIRONMENT
+        "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sanitizer/lsan_opencascade.supp:print_suppressions=0")
+    endif()
   endforeach()
 endif()
 

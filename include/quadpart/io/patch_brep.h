@@ -33,9 +33,11 @@
 #include <quadpart/io/internal/curve_segment.h>
 #include <quadpart/layout/layout_graph.h>
 #include <quadpart/layout/patch_layout.h>
+#include <quadpart/mesh/safe_scale.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -138,6 +140,8 @@ inline double brep_side_parameter(const Bspline_surface& s, const quadpart::Patc
   return k == count ? top : k * top / count;
 }
 
+//! Bounding-box diagonal, its squares taken on points scaled by a power of two
+//! (mesh/safe_scale.h); infinite only beyond the largest double.
 inline double brep_diagonal(const std::vector<Vec3>& points) {
   if (points.empty()) return 0;
   Vec3 lo = points.front(), hi = lo;
@@ -145,21 +149,31 @@ inline double brep_diagonal(const std::vector<Vec3>& points) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
-  return norm(hi - lo);
+  const double s = safe_scale(points);
+  return norm(hi * s - lo * s) / s;
+}
+
+//! `fraction` of the diagonal `diagonal` as a finite length (the largest double at most;
+//! `fraction` itself for an empty or flat-to-a-point mesh).
+inline double brep_length(double diagonal, double fraction) {
+  if (!(diagonal > 0)) return fraction;
+  return std::min(fraction * diagonal, std::numeric_limits<double>::max());
 }
 
 //! Enclosed volume of the faces of each component (divergence theorem, quads split along
-//! diagonal 0–2, about the component's first vertex to keep the sums small).
+//! diagonal 0–2, about the component's first vertex to keep the sums small), in the units
+//! of the points scaled by `safe_scale`: its sign tells the orientation.
 inline std::vector<double> component_volumes(const Quad_mesh& m) {
   const Quad_topology& t = m.topology;
+  const double s = safe_scale(m.points);  // cubes of coordinates: only the signs are used
   std::vector<double> volume(static_cast<std::size_t>(t.num_components()), 0.0);
   std::vector<index_t> origin(volume.size(), null_index);
   for (index_t f = 0; f < t.num_faces(); ++f) {
     const index_t c = t.face_component(f);
     if (origin[c] == null_index) origin[c] = t.face_vertex(f, 0);
-    const Vec3& o = m.points[origin[c]];
-    const Vec3 a = m.points[t.face_vertex(f, 0)] - o, b = m.points[t.face_vertex(f, 1)] - o,
-               c2 = m.points[t.face_vertex(f, 2)] - o, d = m.points[t.face_vertex(f, 3)] - o;
+    const Vec3 o = m.points[origin[c]] * s;
+    const Vec3 a = m.points[t.face_vertex(f, 0)] * s - o, b = m.points[t.face_vertex(f, 1)] * s - o,
+               c2 = m.points[t.face_vertex(f, 2)] * s - o, d = m.points[t.face_vertex(f, 3)] * s - o;
     volume[c] += (dot(a, cross(b, c2)) + dot(a, cross(c2, d))) / 6;
   }
   return volume;

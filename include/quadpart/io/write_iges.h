@@ -318,7 +318,7 @@ inline void write_iges_brep(std::ostream& out, const Patch_brep& brep, const Ige
     entities.push_back({514, sh.closed ? 1 : 2, sh.closed ? dependent : independent, "SHELL", sub, t});
     if (sh.closed) entities.push_back({186, 0, independent, "SOLID", sub, {"186,", de(shell), "1,", "0;"}});
   }
-  const double resolution = options.brep_resolution * (brep.diagonal > 0 ? brep.diagonal : 1.0);
+  const double resolution = internal::brep_length(brep.diagonal, options.brep_resolution);
   iges_write_file(out, entities, "quadpart: B-rep of bicubic B-spline faces, one shell per component", max_coord,
                   options, resolution);
 }

@@ -280,7 +280,7 @@ inline void write_step_brep(std::ostream& out, const Patch_brep& brep, const Ste
   if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
     throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
   Step_data d(out);
-  const double unc = brep.diagonal > 0 ? options.brep_uncertainty * brep.diagonal : options.brep_uncertainty;
+  const double unc = internal::brep_length(brep.diagonal, options.brep_uncertainty);
   const Step_context c = step_preamble(out, d, options, "quadpart: bicubic B-spline faces sharing their edges, one shell per component",
                                        unc, "quadpart B-rep");
   std::vector<int> vertex(brep.vertices.size()), edge(brep.edges.size());
