@@ -309,7 +309,7 @@ BOOST_AUTO_TEST_CASE(independent_boundaries_are_todays_fit_bit_for_bit) {
         const Bspline_surface ti = interpolate_patch(gather_points(m, g));
         const Bspline_surface ta = approximate_patch(gather_points(m, g));
         BOOST_TEST(!si.surfaces[p].has_general_knots());
-        BOOST_TEST(si.surfaces[p].knot_form() == Knot_form::uniform);
+        BOOST_TEST((si.surfaces[p].knot_form() == Knot_form::uniform));
         BOOST_TEST((si.surfaces[p].control_points() == ti.control_points()));
         BOOST_TEST((si.surfaces[p].knots_u() == ti.knots_u()));
         BOOST_TEST((sa.surfaces[p].control_points() == ta.control_points()));

@@ -57,7 +57,8 @@ std::vector<Bspline_surface> test_surfaces(bool include_clamped) {
       out.push_back(approximate_patch(g, o));
       // general clamped knots (fit_boundaries=shared): uneven spacing and a C0 joint
       Approximation_options k;
-      k.knots_u = {0, 0, 0, 0, 0.7 + 0.1 * p, 1.9, 1.9, 1.9, 2.4, 3 + p, 3 + p, 3 + p, 3 + p};
+      const double e = 3.0 + p;
+      k.knots_u = {0, 0, 0, 0, 0.7 + 0.1 * p, 1.9, 1.9, 1.9, 2.4, e, e, e, e};
       k.knots_v = {0, 0, 0, 0, 1.25, 1.5, 2, 2, 2, 2};
       out.push_back(approximate_patch(g, k));
     }
