@@ -1,6 +1,9 @@
-// Fitting and CAD export: the pf pipeline with a fitting stage writes interpolating
-// B-spline patches to IGES and STEP; the bi-monotone pipeline with its fitting stage
-// writes trimmed least-squares surfaces.   example_fit_export [OUT_DIR]   (default: .)
+// Fitting and CAD export: the pf pipeline with a fitting stage writes its interpolating
+// B-spline patches to IGES and STEP as one B-rep (shared vertices and edges, a closed
+// shell per closed component); the bi-monotone pipeline with its fitting stage writes
+// trimmed least-squares surfaces. Both fitting stages run `fit_layout`, so the results
+// are read the same way.   example_fit_export [OUT_DIR]   (default: .)
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
 #include <quadpart/mesh/generators.h>
@@ -23,10 +26,11 @@ int main(int argc, char** argv) {
       pf;
   const Pipeline_state s = pf.run(mesh);
   if (!s.fitting.fitted) return std::cerr << "pf: " << s.failure << "\n", 1;
-  write_iges(dir + "/pf_surfaces.igs", s.fitting.patches.surfaces);
-  write_step(dir + "/pf_surfaces.step", s.fitting.patches.surfaces);
-  std::cout << "pf: " << s.layout.num_patches() << " patches, " << s.fitting.patches.surfaces.size()
-            << " surfaces, deviation rms " << s.fitting.deviation.both.rms << ", G1 angle max "
+  const Patch_brep brep = make_patch_brep(mesh, s.layout, s.fitting.patches);
+  write_iges(dir + "/pf_surfaces.igs", brep);
+  write_step(dir + "/pf_surfaces.step", brep);
+  std::cout << "pf: " << s.layout.num_patches() << " patches, " << s.fitting.surfaces().size() << " surfaces in "
+            << brep.shells.size() << " shell(s), " << brep.edges.size() << " shared edges, deviation rms " << s.fitting.deviation.both.rms << ", G1 angle max "
             << s.fitting.continuity.g1_deg.max << " deg -> " << dir << "/pf_surfaces.{igs,step}\n";
 
   // bimonotone + trimmed fitting.
@@ -35,10 +39,10 @@ int main(int argc, char** argv) {
       bm;
   const Pipeline_state b = bm.run(mesh);
   if (!b.fitting.fitted) return std::cerr << "bimonotone: " << b.failure << "\n", 1;
-  const Partition_surfaces& f = b.fitting.partitions;
-  write_iges(dir + "/bimonotone_surfaces.igs", f.surfaces, f.trims);
-  write_step(dir + "/bimonotone_surfaces.step", f.surfaces, f.trims);
-  std::cout << "bimonotone: " << b.layout.num_patches() << " partitions, " << f.surfaces.size()
+  const Layout_surfaces& f = b.fitting;
+  write_iges(dir + "/bimonotone_surfaces.igs", f.surfaces(), f.trims());
+  write_step(dir + "/bimonotone_surfaces.step", f.surfaces(), f.trims());
+  std::cout << "bimonotone: " << b.layout.num_patches() << " partitions, " << f.surfaces().size()
             << " trimmed surfaces, deviation rms " << f.deviation.both.rms << " -> " << dir
             << "/bimonotone_surfaces.{igs,step}\n";
   return 0;

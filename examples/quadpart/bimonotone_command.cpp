@@ -9,7 +9,7 @@
 #include "partition_setup.h"
 #include "write_layout_json.h"
 
-#include <quadpart/fitting/fit_bimonotone_partitions.h>
+#include <quadpart/fitting/fit_layout.h>
 #include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_deviation_ply.h>
@@ -50,11 +50,12 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   auto t2 = Clock::now();
   const Bimonotone_layout& L = r.layout;
 
-  Partition_surfaces fitted;
-  Patch_continuity continuity;
+  Layout_surfaces fitted;
   if (fit && L.checks.all()) {
-    fitted = fit_bimonotone_partitions(m, L, setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options);
-    continuity = measure_partition_continuity(m, L, fitted.surfaces, Continuity_features{&r.theta, setup.tool.coverage.angle});
+    Layout_fit_options fo;
+    fo.partitions = setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options;
+    fo.features = Continuity_features{&r.theta, setup.tool.coverage.angle};
+    fitted = fit_layout(m, L, fo);
   }
   auto t3 = Clock::now();
 
@@ -86,9 +87,7 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   if (fit && !L.checks.all()) {
     report["fit"] = {{"method", "approximate"}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
-    ordered_json f = {{"method", "approximate"}, {"trimmed", true}, {"surfaces", fitted.surfaces.size()}};
-    add_deviation_json(f, fitted.deviation);
-    f["continuity"] = continuity_json(continuity, false);  // added 2026-12-19
+    ordered_json f = fit_json(fitted, "approximate");
     report["fit"] = f;
   }
   ordered_json stages = ordered_json::array();
@@ -106,9 +105,9 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   make_directory(dir);
   write_refinement(dir, in);
   write_layout_files(dir, m, L, ascii);
-  if (fit && !fitted.surfaces.empty()) {
-    write_iges(dir + "/surfaces.igs", fitted.surfaces, fitted.trims);
-    write_step(dir + "/surfaces.step", fitted.surfaces, fitted.trims);
+  if (fit && !fitted.surfaces().empty()) {
+    write_iges(dir + "/surfaces.igs", fitted.surfaces(), fitted.trims());
+    write_step(dir + "/surfaces.step", fitted.surfaces(), fitted.trims());
     write_deviation_ply(dir + "/deviation.ply", m, fitted.deviation);
   }
   write_json(dir + "/report.json", report);
@@ -117,8 +116,8 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
             << r.emg_layout.num_patches() << " patches, QRG " << r.qrg_layout.num_patches() << "), "
             << r.features.curves.size() << " feature curves, " << feature_on_boundary << "/" << feature_total
             << " feature edges on partition boundaries, " << (L.checks.all() ? "valid" : "INVALID");
-  if (fit && !fitted.surfaces.empty())
-    std::cout << "; " << fitted.surfaces.size() << " trimmed B-spline surfaces, deviation rms " << fitted.deviation.both.rms
+  if (fit && !fitted.surfaces().empty())
+    std::cout << "; " << fitted.surfaces().size() << " trimmed B-spline surfaces, deviation rms " << fitted.deviation.both.rms
               << " max " << fitted.deviation.both.max << " ("
               << 100 * fitted.deviation.relative(fitted.deviation.both.max) << "% of the bounding-box diagonal)";
   std::cout << "; wrote " << dir << "/\n";

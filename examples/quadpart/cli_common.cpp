@@ -169,6 +169,15 @@ nlohmann::ordered_json continuity_json(const quadpart::Patch_continuity& c, bool
   return j;
 }
 
+nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::string& method) {
+  nlohmann::ordered_json f = {{"method", method}};
+  if (s.trimmed()) f["trimmed"] = true;
+  f["surfaces"] = s.surfaces().size();
+  add_deviation_json(f, s.deviation);
+  f["continuity"] = continuity_json(s.continuity, !s.trimmed());
+  return f;
+}
+
 //! The layout files of DIR for either kind of layout (doc/command_line.md): patch_id.txt,
 //! patches.ply, layout.obj and layout.json. The largest, patches.ply, is written on a thread
 //! of its own, side by side with the others (at 10^6 faces writing is a quarter of the

@@ -4,6 +4,7 @@
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
+#include <quadpart/fitting/fit_layout.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/layout/region_layout.h>
 #include <quadpart/mesh/polygon_soup.h>
@@ -75,6 +76,11 @@ std::pair<std::size_t, std::size_t> add_layout_report(nlohmann::ordered_json& re
 //! `g1_angle_deg`, with `whole_sides` for quad patches, `feature` and `smooth` (edges with
 //! θ above / at most `feature_angle`).
 nlohmann::ordered_json continuity_json(const quadpart::Patch_continuity& c, bool whole_sides);
+
+//! report.json's `fit` for a fitted layout of either kind (doc/command_line.md), in this
+//! order: `method`, `trimmed` (bi-monotone partitions only), `surfaces`, the deviation
+//! keys (`add_deviation_json`) and `continuity`.
+nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::string& method);
 
 //! patch_id.txt, patches.ply (binary unless `ascii`), layout.obj and layout.json of
 //! either kind of layout into `dir` (doc/command_line.md).

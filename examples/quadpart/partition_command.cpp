@@ -8,8 +8,7 @@
 #include "write_layout_json.h"
 
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
-#include <quadpart/fitting/fit_bspline_patches.h>
-#include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/fitting/fit_layout.h>
 #include <quadpart/geometry/dihedral_angles.h>
 #include <quadpart/io/internal/atomic_file.h>
 #include <quadpart/io/read_feature_edges.h>
@@ -186,22 +185,18 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Progress_line line;
   Partition_result r = run_motorcycle_pipeline(m, setup, line);
   auto t2 = Clock::now();
-  Patch_surfaces fitted;
-  Deviation_report deviation;
-  Patch_continuity continuity;
+  Layout_surfaces fitted;
   Patch_brep brep;
   std::string method;
   if (fit && r.layout.checks.all()) {
     method = setup.get("fit").text;
-    Fit_options fo = setup.fitting.stage<Patch_fitting_stage>().options;
+    Layout_fit_options fo;
+    fo.patches = setup.fitting.stage<Patch_fitting_stage>().options;
+    fo.features = Continuity_features{&theta, setup.tool.coverage.angle};
     line.show("quadpart: fitting " + std::to_string(r.layout.num_patches()) + " patches ...");
-    fo.progress = [&line](const Progress_event& e) { line.show("quadpart: fitting: " + e.detail, false); };
-    fitted = fit_bspline_patches(m, r.layout, fo);
-    line.show("quadpart: measuring the deviation ...");
-    deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
-    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces,
-                                          Continuity_features{&theta, setup.tool.coverage.angle});
-    brep = make_patch_brep(m, r.layout, fitted);
+    fo.patches.progress = [&line](const Progress_event& e) { line.show("quadpart: fitting: " + e.detail, false); };
+    fitted = fit_layout(m, r.layout, fo);
+    brep = make_patch_brep(m, r.layout, fitted.patches);
   }
   auto t3 = Clock::now();
 
@@ -224,9 +219,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     report["fit"] = {{"method", setup.get("fit").text}, {"error", "the layout is not valid: no surface fitted"}};
   } else if (fit) {
     // fit.rms / fit.max: the union of both directions (doc/command_line.md).
-    ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
-    add_deviation_json(f, deviation);
-    f["continuity"] = continuity_json(continuity, true);
+    ordered_json f = fit_json(fitted, method);
     // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
     f["brep"] = {{"vertices", brep.vertices.size()},
                  {"edges", brep.edges.size()},
@@ -243,10 +236,10 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   make_directory(dir);
   write_refinement(dir, in);
   write_layout_files(dir, m, L, ascii);
-  if (fit && !fitted.surfaces.empty()) {
+  if (fit && !fitted.surfaces().empty()) {
     write_iges(dir + "/surfaces.igs", brep);
     write_step(dir + "/surfaces.step", brep);
-    write_deviation_ply(dir + "/deviation.ply", m, deviation);
+    write_deviation_ply(dir + "/deviation.ply", m, fitted.deviation);
   }
   write_json(dir + "/report.json", report);
 
@@ -255,9 +248,10 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
             << " paths, " << L.t_junctions << " T-junctions, G_W = " << r.global_cost << ", "
             << feature_on_boundary << "/" << feature_total << " feature edges on patch boundaries, "
             << (L.checks.all() ? "valid" : "INVALID");
-  if (fit && !fitted.surfaces.empty())
-    std::cout << "; " << fitted.surfaces.size() << " B-spline surfaces (" << method << "), deviation rms "
-              << deviation.both.rms << " max " << deviation.both.max << " (" << 100 * deviation.relative(deviation.both.max)
+  if (fit && !fitted.surfaces().empty())
+    std::cout << "; " << fitted.surfaces().size() << " B-spline surfaces (" << method << "), deviation rms "
+              << fitted.deviation.both.rms << " max " << fitted.deviation.both.max << " ("
+              << 100 * fitted.deviation.relative(fitted.deviation.both.max)
               << "% of the bounding-box diagonal)";
   std::cout << "; wrote " << dir << "/\n";
   return L.checks.all() ? 0 : 1;

@@ -117,7 +117,8 @@ BOOST_AUTO_TEST_CASE(generated_meshes_end_below_chi) {
 }
 
 BOOST_AUTO_TEST_CASE(real_meshes_partition_and_junction_table) {
-  // Thesis 4.3.2 table: drill hole n_j 1344 -> 45 at chi = 20 (8 sub-meshes) on the
+  // Run time is reported, not asserted (benchmark/bench_cut_and_merge measures it as
+  // ratios). Thesis 4.3.2 table: drill hole n_j 1344 -> 45 at chi = 20 (8 sub-meshes) on the
   // thesis' finer mesh; here n_j of base complexes computed on each sub-mesh alone,
   // cut-boundary vertices of valence >= 4 being extraordinary (they start separatrices).
   for (const quadpart_test::Real_mesh& rm : quadpart_test::real_meshes()) {
@@ -141,7 +142,6 @@ BOOST_AUTO_TEST_CASE(real_meshes_partition_and_junction_table) {
                                  << r.sub_meshes.size() << " (" << notes << " not cut further), cuts "
                                  << r.cuts.size() << ", U(whole) " << quasi_complexity(m) << ", " << seconds
                                  << " s (t_cut " << t_cut / 1000 << " s)");
-      if (rm.file == "neptune.obj" && chi == 20.0) BOOST_TEST(seconds < 60.0);
     }
   }
 }

@@ -1,6 +1,7 @@
 //! \file fitting_stages.h
 //! Fitting stages (concept `PipelineStage`): the last stage of every pipeline that wants
-//! CAD surfaces.
+//! CAD surfaces. Both run the one fitting entry, `fit_layout` (fitting/fit_layout.h),
+//! and differ only in their keys: each pipeline binds the options of its layout kind.
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
 //!   `control_ratio`, `fit_boundaries`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
@@ -9,10 +10,7 @@
 #ifndef QUADPART_PIPELINE_FITTING_STAGES_H
 #define QUADPART_PIPELINE_FITTING_STAGES_H
 
-#include <quadpart/fitting/deviation.h>
-#include <quadpart/fitting/fit_bimonotone_partitions.h>
-#include <quadpart/fitting/fit_bspline_patches.h>
-#include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/fitting/fit_layout.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/pipeline/pipeline_state.h>
 
@@ -56,20 +54,19 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
       s.failure = "the layout is not valid: no surface fitted";
       return;
     }
-    Fitting_state& f = s.fitting;
-    Fit_options o = options;
-    o.progress = s.progress;
-    f.patches = fit_bspline_patches(*s.mesh, s.layout, o);
-    f.deviation = compute_deviation(*s.mesh, f.patches.grids, f.patches.surfaces);
-    f.continuity = measure_patch_continuity(*s.mesh, s.layout, f.patches.grids, f.patches.surfaces);
-    f.fitted = true;
+    Layout_fit_options o;
+    o.patches = options;
+    o.patches.progress = s.progress;
+    static_cast<Layout_surfaces&>(s.fitting) = fit_layout(*s.mesh, s.layout, o);
+    s.fitting.fitted = true;
     record.name = name;
-    record.patches = f.patches.surfaces.size();
+    record.patches = s.fitting.surfaces().size();
   }
 };
 
 //! Trimmed least-squares surfaces of the bi-monotone partitions (3.7). Reads:
-//! layout (bi-monotone partitions). Writes: fitting.partitions; listed as "fitting".
+//! layout (bi-monotone partitions). Writes: fitting (partitions, deviation, continuity);
+//! listed as "fitting".
 struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bimonotone_fit_options> {
   static constexpr const char* name = "fitting";
   Bimonotone_fit_options options;
@@ -92,10 +89,12 @@ struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bim
       s.failure = "the layout is not valid: no surface fitted";
       return;
     }
-    s.fitting.partitions = fit_bimonotone_partitions(*s.mesh, s.layout, options);
+    Layout_fit_options o;
+    o.partitions = options;
+    static_cast<Layout_surfaces&>(s.fitting) = fit_layout(*s.mesh, s.layout, o);
     s.fitting.fitted = true;
     record.name = name;
-    record.patches = s.fitting.partitions.surfaces.size();
+    record.patches = s.fitting.surfaces().size();
   }
 };
 

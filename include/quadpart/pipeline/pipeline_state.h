@@ -12,10 +12,7 @@
 #include <quadpart/cut/merge_motorcycle_graphs.h>
 #include <quadpart/cut/sub_mesh_base_complex.h>
 #include <quadpart/enumeration/feature_curve_particles.h>
-#include <quadpart/fitting/deviation.h>
-#include <quadpart/fitting/fit_bimonotone_partitions.h>
-#include <quadpart/fitting/fit_bspline_patches.h>
-#include <quadpart/fitting/patch_continuity.h>
+#include <quadpart/fitting/fit_layout.h>
 #include <quadpart/layout/complete_layout.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/layout/path_cost.h>
@@ -70,12 +67,10 @@ struct Bimonotone_state {
   Bimonotone_layout qrg_layout;               //!< after QRG (3.5); the current partitions are `Pipeline_state::layout`
 };
 
-//! What the fitting stages leave behind.
-struct Fitting_state {
-  Patch_surfaces patches;          //!< quad patches (Patch_fitting_stage)
-  Deviation_report deviation;      //!< both directions, quad patches
-  Patch_continuity continuity;     //!< G0/G1 across patch boundaries
-  Partition_surfaces partitions;   //!< trimmed bi-monotone surfaces (Bimonotone_fitting_stage)
+//! What the fitting stage leaves behind: the surfaces of the current layout, either kind
+//! (fitting/fit_layout.h: `patches` for quad patches, `partitions` for bi-monotone
+//! partitions, one `deviation` and one `continuity` for both).
+struct Fitting_state : Layout_surfaces {
   bool fitted = false;
 };
 
