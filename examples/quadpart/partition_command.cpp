@@ -227,6 +227,21 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, deviation);
     f["continuity"] = continuity_json(continuity, true);
+    // Control points per surface (in patch order) and in total; with fit=approximate the
+    // tolerance-driven fit's result (doc/command_line.md).
+    std::vector<long long> controls;
+    long long total_controls = 0;
+    for (const Bspline_surface& s : fitted.surfaces) {
+      controls.push_back(static_cast<long long>(s.num_control_points_u()) * s.num_control_points_v());
+      total_controls += controls.back();
+    }
+    f["control_points"] = controls;
+    f["control_points_total"] = total_controls;
+    if (fitted.tolerance.used)
+      f["tolerance"] = {{"asked", fitted.tolerance.asked},
+                        {"reached", fitted.tolerance.reached},
+                        {"rounds", fitted.tolerance.rounds},
+                        {"patches_at_data", fitted.tolerance.patches_at_data}};
     // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
     f["brep"] = {{"vertices", brep.vertices.size()},
                  {"edges", brep.edges.size()},

@@ -85,6 +85,9 @@ Fit_options bc_options(Fit_method method, Fit_boundaries boundaries) {
   Fit_options o;
   o.method = method;
   o.boundaries = boundaries;
+  // The fixed control_ratio fit, whose shared and independent forms these tests compare
+  // (test_fit_tolerance.cpp covers the tolerance-driven fit).
+  o.tolerance = 0;
   return o;
 }
 

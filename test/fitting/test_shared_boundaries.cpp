@@ -39,6 +39,7 @@ Fit_options approximate(bool share) {
   o.method = Fit_method::approximate;
   o.boundaries = Fit_boundaries::independent;  // whole shared sides only (fit_boundaries=independent)
   o.share_boundaries = share;
+  o.tolerance = 0;  // the fixed control_ratio fit (a tolerance needs fit_boundaries=shared)
   return o;
 }
 

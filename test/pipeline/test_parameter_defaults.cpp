@@ -14,7 +14,8 @@
 //   defaults to it; the table's `interpolate` is the quad layouts' default.
 // - seed: bound by pf's path flipping only; QRG's seed (bimonotone) has no key, since
 //   it counts only with a non-default seed choice.
-// - g1, fit_tolerance: in the table, not built yet: no pipeline may bind them.
+// - g1: in the table, not built yet: no pipeline may bind it.
+// - fit_tolerance: bound by the quad layouts' fitting only (the table adds bimonotone).
 // - fit_boundaries: bound by the quad layouts' fitting only (the table says "with --fit").
 // - features, refine: keys of the command-line tool (examples/quadpart/), not of a
 //   library pipeline; the tool's manual table test covers them.
@@ -86,11 +87,14 @@ std::vector<Design_row> transcription() {
       // deviation: the trimmed fit of bi-monotone partitions has no shared boundary lines
       // yet (issue "Watertight CAD", item 3), so only the quad layouts' fitting binds it
       {"fit_boundaries", {{"fit", "shared"}}, ""},
+      // deviation: the table gives it to bimonotone too; the trimmed fit does not take it
+      // yet, so only the quad layouts' fitting binds it
+      {"fit_tolerance", {{"fit", "0.001"}}, "[0, 1]"},
   };
 }
 
 // The table's keys that no pipeline binds yet (see the file comment).
-const std::vector<std::string> not_built = {"g1", "fit_tolerance", "features", "refine"};
+const std::vector<std::string> not_built = {"g1", "features", "refine"};
 
 template <class P, std::size_t... I>
 void check_stages(const P& p, std::index_sequence<I...>) {

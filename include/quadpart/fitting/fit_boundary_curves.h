@@ -75,6 +75,9 @@ inline std::vector<Vec3> interpolating_line(const std::vector<Vec3>& P, End_cond
 
 //! The least-squares line curve of the file comment: through P.front(), P.back() and
 //! P[q] for every interior q of `splits` (sorted, ends included).
+inline Bspline_curve approximating_line_on(const std::vector<Vec3>& P, const std::vector<int>& splits,
+                                           std::vector<double> knots, double smoothing);
+
 inline Bspline_curve approximating_line(const std::vector<Vec3>& P, const std::vector<int>& splits, int c,
                                         double smoothing) {
   const int L = static_cast<int>(P.size()) - 1;
@@ -94,11 +97,23 @@ inline Bspline_curve approximating_line(const std::vector<Vec3>& P, const std::v
   std::vector<double> knots(4, 0.0);
   knots.insert(knots.end(), interior.begin(), interior.end());
   for (int r = 0; r < 4; ++r) knots.push_back(c - 3.0);
+  return approximating_line_on(P, splits, std::move(knots), smoothing);
+}
+
+//! The least-squares line curve on the given clamped knot vector (domain [0, D], D its
+//! last knot; vertex i at t_i = i D / L): through P.front(), P.back() and P[q] for every
+//! interior q of `splits`. `approximating_line` chooses the knots from a control count,
+//! the tolerance-driven fit (`fit_tolerance`) gives knots in vertex units (D = L).
+inline Bspline_curve approximating_line_on(const std::vector<Vec3>& P, const std::vector<int>& splits,
+                                           std::vector<double> knots, double smoothing) {
+  const int L = static_cast<int>(P.size()) - 1;
+  const double end = knots.back();
+  auto line_t = [&](int i) { return i == L ? end : i * end / L; };
   const int n = static_cast<int>(knots.size()) - 4;  // control points
 
   // Normal equations AᵀA + λ LᵀL of the data, as approximate_boundary_curve.
   std::vector<Cubic_basis> basis(L + 1);
-  for (int i = 0; i <= L; ++i) basis[i] = clamped_cubic_basis(knots, line_parameter(i, L, c));
+  for (int i = 0; i <= L; ++i) basis[i] = clamped_cubic_basis(knots, line_t(i));
   // A least smoothing: where corners are dense, knots sit at data points that are
   // interpolated, and the tangents of those spans are seen by the data only weakly.
   const Band_matrix g = normal_matrix(basis, n, std::max(smoothing_weight(smoothing, L + 1, n), 1e-3 * (L + 1) / n));
@@ -122,7 +137,7 @@ inline Bspline_curve approximating_line(const std::vector<Vec3>& P, const std::v
   std::vector<Vec3> rhs;
   for (int q : splits) {
     if (q <= 0 || q >= L) continue;
-    Cubic_basis b = clamped_cubic_basis(knots, line_parameter(q, L, c));
+    Cubic_basis b = clamped_cubic_basis(knots, line_t(q));
     Vec3 r = P[q];
     for (int a = 0; a < 4; ++a) {
       const int k = b.first + a;
@@ -189,9 +204,17 @@ inline Bspline_curve own_side_curve(const std::vector<Vec3>& P, const Boundary_c
 } // namespace internal
 
 //! The boundary curves of every patch side (see the file comment).
+//! `line_knots` (approximation only; empty: the knots follow `control_ratio`): per line,
+//! the interior knots of its curve in vertex units (domain [0, L], vertex i at i), each
+//! strictly inside and not at a patch corner of the line (those are knots anyway); the
+//! tolerance-driven fit (`Fit_options::tolerance`) refines them.
 //! \pre `grids[p]` is the grid of patch p and `lines` was computed for them
 inline Boundary_curves fit_boundary_curves(const Quad_mesh& mesh, const Boundary_lines& lines,
-                                           const std::vector<Patch_grid>& grids, const Boundary_curve_options& o) {
+                                           const std::vector<Patch_grid>& grids, const Boundary_curve_options& o,
+                                           const std::vector<std::vector<double>>& line_knots = {}) {
+  if (!line_knots.empty() && line_knots.size() != lines.lines.size())
+    throw Invalid_parameter("fit_boundary_curves: " + std::to_string(line_knots.size()) + " knot vectors for " +
+                            std::to_string(lines.lines.size()) + " lines");
   Boundary_curves out;
   out.lines.resize(lines.lines.size());
   // Per line: the uniform control points (interpolation) or the split curve (approximation).
@@ -207,6 +230,18 @@ inline Boundary_curves fit_boundary_curves(const Quad_mesh& mesh, const Boundary
     if (o.method == Fit_method::interpolate) {
       uniform[l] = internal::interpolating_line(P, o.end_condition);
       out.lines[l] = Bspline_curve::clamped_uniform(internal::uniform_to_clamped(uniform[l]));
+    } else if (!line_knots.empty()) {
+      // Vertex units: line_parameter(i, L, L + 3) = i exactly.
+      count[l] = L + 3;
+      std::vector<double> interior = line_knots[l];
+      for (int q : line.splits)
+        if (q > 0 && q < L) interior.push_back(q);
+      std::sort(interior.begin(), interior.end());
+      interior.erase(std::unique(interior.begin(), interior.end()), interior.end());
+      std::vector<double> knots(4, 0.0);
+      knots.insert(knots.end(), interior.begin(), interior.end());
+      for (int r = 0; r < 4; ++r) knots.push_back(L);
+      out.lines[l] = internal::approximating_line_on(P, line.splits, std::move(knots), o.smoothing);
     } else {
       count[l] = control_points_for(L + 1, o.control_ratio, o.min_control_points);
       out.lines[l] = internal::approximating_line(P, line.splits, count[l], o.smoothing);

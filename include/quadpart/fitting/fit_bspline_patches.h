@@ -12,6 +12,7 @@
 #include <quadpart/fitting/fit_boundary_curves.h>
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
+#include <quadpart/fitting/internal/knot_refinement.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/fitting/shared_sides.h>
 #include <quadpart/layout/patch_layout.h>
@@ -19,7 +20,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace quadpart {
@@ -60,8 +63,31 @@ struct Fit_options {
   //! turn by less than this (degrees; fitting/boundary_lines.h), else the curves meet
   //! there with a C0 joint.
   double line_turn_angle = 25;
-  //! Called after every fitted patch (stage "fitting"; `done` of `total` patches).
+  //! Key `fit_tolerance`: `approximate` with `Fit_boundaries::shared` only (interpolation
+  //! passes through every data point and ignores it). Relative to the bounding-box
+  //! diagonal; 0 turns it off (the fixed `control_ratio` fit). Otherwise the fit starts
+  //! coarse, every boundary line with knots at the patch corners on it only and every
+  //! surface with the knots of its boundary curves only (`control_ratio` is not used), and
+  //! refines where the data deviate (`internal::fit_to_tolerance`) until every patch meets
+  //! the tolerance or has reached its data.
+  double tolerance = 1e-3;
+  //! Called after every fitted patch (stage "fitting"; `done` of `total` patches; with a
+  //! tolerance, the first fit of every patch).
   Progress_callback progress;
+};
+
+//! What the tolerance-driven fit (`Fit_options::tolerance`) reached.
+struct Tolerance_fit {
+  bool used = false;      //!< false: no tolerance applied (interpolation, or tolerance 0)
+  double asked = 0;       //!< the tolerance, relative to the bounding-box diagonal
+  //! max over patches of the largest distance of a data point to its surface point at
+  //! the data point's parameter, relative to the diagonal (an upper bound on the
+  //! distance of every vertex to its surface)
+  double reached = 0;
+  int rounds = 0;         //!< refinement rounds (refits after the first fit)
+  int patches_at_data = 0;  //!< patches above the tolerance that reached their data
+  //! Per patch: the largest data-point distance (relative) as `reached`.
+  std::vector<double> patch_deviation;
 };
 
 //! The surfaces, the grids they were fitted to (patch p ↔ surfaces[p]) and the sides
@@ -74,6 +100,7 @@ struct Patch_surfaces {
   //! pieces of them); empty otherwise.
   Boundary_lines lines;
   Boundary_curves boundary_curves;
+  Tolerance_fit tolerance;
 };
 
 namespace internal {
@@ -86,6 +113,111 @@ inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t to
   e.detail = std::to_string(done) + " of " + std::to_string(total) + " patches";
   o.progress(e);
 }
+//! The least-squares surface of patch p with its boundary curves `b` fixed, `extra_u`,
+//! `extra_v` (patch parameters) inserted into the curves along u and along v first.
+inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::array<Bspline_curve, 4> b,
+                                                  const Fit_options& options, const std::vector<double>& extra_u,
+                                                  const std::vector<double>& extra_v) {
+  const double tu = options.knot_merge_tolerance * d.m, tv = options.knot_merge_tolerance * d.n;
+  for (int s : {2, 3}) insert_new_knots(b[s], extra_u, tu);
+  for (int s : {0, 1}) insert_new_knots(b[s], extra_v, tv);
+  // Opposite sides get one knot vector, the union of theirs; it is the surface's.
+  make_compatible(b[2], b[3], tu);
+  make_compatible(b[0], b[1], tv);
+  Approximation_options po = options.approximation;
+  po.control_points_u = po.control_points_v = 0;
+  po.knots_u = b[2].knots();
+  po.knots_v = b[0].knots();
+  for (int s = 0; s < 4; ++s) po.fixed_boundary[s] = b[s].control_points();
+  return approximate_patch(d, po);
+}
+
+//! `Fit_boundaries::shared` with `fit=approximate` and a tolerance T (absolute): the fit
+//! starts coarse (each line's curve with knots at its patch corners only, each surface
+//! with its boundary curves' knots only) and repeats, until no knot is added:
+//! - every line: the spans of its curve that hold a vertex farther than T from the curve
+//!   point at the vertex's parameter get a knot at their midpoint; a line refined is
+//!   refined for every patch on it (the sides are pieces of the line, so neighbours keep
+//!   sharing their boundary curves exactly, G0);
+//! - every patch: the u and v spans of the surface that hold an interior data point
+//!   farther than T from its surface point get a knot at their midpoint (the patch's
+//!   own knots; its boundary curves get them by knot insertion, shape unchanged);
+//! spans of at most one data spacing are never split (`internal::split_marked_spans`):
+//! there a patch has reached its data. Then all lines and surfaces are refitted. The
+//! criterion, data point to surface point at its parameter, bounds the distance of the
+//! vertex to the surface from above. Sequential and in a fixed order: deterministic.
+inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, const std::vector<Point_grid>& data,
+                             const Boundary_curve_options& bo, Patch_surfaces& out) {
+  const double diagonal = bbox_diagonal(m.points), T = options.tolerance * diagonal;
+  const std::size_t np = data.size(), nl = out.lines.lines.size();
+  std::vector<std::vector<double>> line_knots(nl), extra_u(np), extra_v(np);
+  Tolerance_fit& tf = out.tolerance;
+  tf.used = true;
+  tf.asked = options.tolerance;
+  const int max_rounds = 64;  // halving spans of at most 2^62 data points
+  for (int round = 0;; ++round) {
+    out.boundary_curves = fit_boundary_curves(m, out.lines, out.grids, bo, line_knots);
+    out.surfaces.clear();
+    for (std::size_t p = 0; p < np; ++p) {
+      out.surfaces.push_back(
+          approximate_with_boundaries(data[p], out.boundary_curves.sides[p], options, extra_u[p], extra_v[p]));
+      if (round == 0) report_fitted(options, out.surfaces.size(), np);
+    }
+    bool refined = false;
+    for (std::size_t l = 0; l < nl; ++l) {
+      const Boundary_line& line = out.lines.lines[l];
+      const Bspline_curve& c = out.boundary_curves.lines[l];
+      if (line.closed || c.num_control_points() == 0) continue;
+      std::vector<char> marked(c.knots().size(), 0);
+      bool any = false;
+      for (int i = 0; i <= line.edges(); ++i)
+        if (norm(c.evaluate(i) - m.points[line.vertices[i]]) > T) mark_spans(c.knots(), i, marked), any = true;
+      if (!any) continue;
+      std::vector<double> add = split_marked_spans(c.knots(), marked, 1.0);
+      if (add.empty()) continue;
+      line_knots[l].insert(line_knots[l].end(), add.begin(), add.end());
+      std::sort(line_knots[l].begin(), line_knots[l].end());
+      refined = true;
+    }
+    tf.patch_deviation.assign(np, 0.0);
+    tf.patches_at_data = 0;
+    for (std::size_t p = 0; p < np; ++p) {
+      const Point_grid& d = data[p];
+      const Bspline_surface& s = out.surfaces[p];
+      const std::vector<double>&ku = s.knots_u(), &kv = s.knots_v();
+      std::vector<char> mu(ku.size(), 0), mv(kv.size(), 0);
+      double worst = 0;
+      bool any = false;
+      for (int j = 0; j <= d.n; ++j)
+        for (int i = 0; i <= d.m; ++i) {
+          const double u = i == d.m ? s.u_max() : i * s.u_max() / d.m, v = j == d.n ? s.v_max() : j * s.v_max() / d.n;
+          const double e = norm(s.evaluate(u, v) - d(i, j));
+          worst = std::max(worst, e);
+          if (e <= T || i == 0 || j == 0 || i == d.m || j == d.n) continue;  // the boundary: its line's
+          mark_spans(ku, u, mu);
+          mark_spans(kv, v, mv);
+          any = true;
+        }
+      tf.patch_deviation[p] = diagonal > 0 ? worst / diagonal : 0.0;
+      tf.patches_at_data += worst > T;
+      if (!any) continue;
+      const std::vector<double> au = split_marked_spans(ku, mu, s.u_max() / d.m),
+                                av = split_marked_spans(kv, mv, s.v_max() / d.n);
+      for (auto [add, into] : {std::pair{&au, &extra_u[p]}, std::pair{&av, &extra_v[p]}}) {
+        if (add->empty()) continue;
+        into->insert(into->end(), add->begin(), add->end());
+        std::sort(into->begin(), into->end());
+        refined = true;
+      }
+    }
+    tf.reached = *std::max_element(tf.patch_deviation.begin(), tf.patch_deviation.end());
+    if (!refined || round + 1 == max_rounds) {
+      tf.rounds = round;
+      return;
+    }
+  }
+}
+
 //! `Fit_boundaries::shared`: boundary curves first, then every surface with them fixed.
 inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& layout, const Fit_options& options,
                                        const std::vector<Point_grid>& data, Patch_surfaces& out) {
@@ -99,21 +231,17 @@ inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& l
   bo.control_ratio = ao.control_ratio;
   bo.min_control_points = ao.min_control_points;
   bo.smoothing = ao.smoothing;
+  if (options.method == Fit_method::approximate && options.tolerance > 0 && !data.empty()) {
+    fit_to_tolerance(m, options, data, bo, out);
+    return;
+  }
   out.boundary_curves = fit_boundary_curves(m, out.lines, out.grids, bo);
   for (std::size_t p = 0; p < data.size(); ++p) {
     std::array<Bspline_curve, 4> b = out.boundary_curves.sides[p];
     if (options.method == Fit_method::interpolate) {
       out.surfaces.push_back(interpolate_patch(data[p], b, options.interpolation));
     } else {
-      // Opposite sides get one knot vector, the union of theirs; it is the surface's.
-      make_compatible(b[2], b[3], options.knot_merge_tolerance * data[p].m);
-      make_compatible(b[0], b[1], options.knot_merge_tolerance * data[p].n);
-      Approximation_options po = ao;
-      po.control_points_u = po.control_points_v = 0;
-      po.knots_u = b[2].knots();
-      po.knots_v = b[0].knots();
-      for (int s = 0; s < 4; ++s) po.fixed_boundary[s] = b[s].control_points();
-      out.surfaces.push_back(approximate_patch(data[p], po));
+      out.surfaces.push_back(approximate_with_boundaries(data[p], std::move(b), options, {}, {}));
     }
     report_fitted(options, out.surfaces.size(), data.size());
   }
@@ -159,6 +287,12 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
     data.push_back(gather_points(m, g));
     out.grids.push_back(std::move(g));
   }
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+    throw Invalid_parameter("fit_bspline_patches: the tolerance must be a number >= 0");
+  if (options.method == Fit_method::approximate && options.boundaries == Fit_boundaries::independent &&
+      options.tolerance > 0)
+    throw Invalid_parameter("fit_bspline_patches: a fit tolerance needs fit_boundaries=shared (set the tolerance "
+                            "to 0 for the fixed control_ratio fit of independent patches)");
   out.shared_sides = find_shared_sides(out.grids);
   if (options.boundaries == Fit_boundaries::shared) {
     internal::fit_with_shared_boundaries(m, layout, options, data, out);

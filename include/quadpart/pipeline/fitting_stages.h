@@ -2,7 +2,7 @@
 //! Fitting stages (concept `PipelineStage`): the last stage of every pipeline that wants
 //! CAD surfaces.
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
-//!   `control_ratio`, `fit_boundaries`), the deviation both ways and G0/G1 across patch boundaries;
+//!   `control_ratio`, `fit_boundaries`, `fit_tolerance`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
 //!   partition (3.7; key `control_ratio`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
@@ -26,7 +26,7 @@ namespace quadpart {
 namespace internal {
 inline Parameter_info control_ratio_info() {
   return {"control_ratio", "", "control points per data point", 1e-6, 1,
-          "control points per data point along each side (fit=approximate)"};
+          "control points per data point along each side (fit=approximate; quad layouts only with fit_tolerance=0)"};
 }
 } // namespace internal
 
@@ -44,7 +44,12 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
           "their boundary curves fixed (neighbours meet exactly, T-junction sides included); independent: each "
           "patch on its own"},
          &Fit_options::boundaries,
-         {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}}};
+         {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}},
+        {{"fit_tolerance", "", "fraction of the bbox diagonal", 0, 1,
+          "fit=approximate: knots are inserted where data points deviate more than this until every patch meets "
+          "it or reaches its data (0: the fixed control_ratio fit); needs fit_boundaries=shared unless 0; "
+          "fit=interpolate passes through every vertex and does not use it"},
+         &Fit_options::tolerance}};
     return b;
   }
   void check() const {}
