@@ -142,8 +142,11 @@ inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::arr
 //! - every patch: the u and v spans of the surface that hold an interior data point
 //!   farther than T from its surface point get a knot at their midpoint (the patch's
 //!   own knots; its boundary curves get them by knot insertion, shape unchanged);
-//! spans of at most one data spacing are never split (`internal::split_marked_spans`):
-//! there a patch has reached its data. Then all lines and surfaces are refitted. The
+//! a line's spans of at most one vertex spacing and a surface's of at most two data
+//! spacings are never split (`internal::split_marked_spans`): there a patch has reached
+//! its data. (Surface spans below two spacings leave spans without data, which the
+//! ridge of `internal::coons_and_correction` holds near the Coons net: splitting down to
+//! one spacing gave lamp 4 times the RMS deviation and 9 times the max.) Then all lines and surfaces are refitted. The
 //! criterion, data point to surface point at its parameter, bounds the distance of the
 //! vertex to the surface from above. Sequential and in a fixed order: deterministic.
 inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, const std::vector<Point_grid>& data,
@@ -201,8 +204,8 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
       tf.patch_deviation[p] = diagonal > 0 ? worst / diagonal : 0.0;
       tf.patches_at_data += worst > T;
       if (!any) continue;
-      const std::vector<double> au = split_marked_spans(ku, mu, s.u_max() / d.m),
-                                av = split_marked_spans(kv, mv, s.v_max() / d.n);
+      const std::vector<double> au = split_marked_spans(ku, mu, 2.0 * s.u_max() / d.m),
+                                av = split_marked_spans(kv, mv, 2.0 * s.v_max() / d.n);
       for (auto [add, into] : {std::pair{&au, &extra_u[p]}, std::pair{&av, &extra_v[p]}}) {
         if (add->empty()) continue;
         into->insert(into->end(), add->begin(), add->end());

@@ -2,9 +2,9 @@
 //! Knot spans to split where a fit deviates more than its tolerance (the tolerance-driven
 //! least squares of fit_bspline_patches.h, `Fit_options::tolerance`; the data-reduction
 //! fit of thesis 4.2.3 refined until the data are met): every span that holds a data
-//! point deviating too much gets a knot at its midpoint, unless it is at most one data
-//! spacing long (with such spans the spline has at least as many control points as data
-//! points: the fit has "reached its data").
+//! point deviating too much gets a knot at its midpoint, unless it is at most
+//! `min_length` long (one vertex spacing for boundary lines, two data spacings for
+//! surfaces: there the fit has "reached its data").
 #ifndef QUADPART_FITTING_INTERNAL_KNOT_REFINEMENT_H
 #define QUADPART_FITTING_INTERNAL_KNOT_REFINEMENT_H
 
