@@ -175,6 +175,20 @@ nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::s
   f["surfaces"] = s.surfaces().size();
   add_deviation_json(f, s.deviation);
   f["continuity"] = continuity_json(s.continuity, !s.trimmed());
+  // Control points per surface (in region order) and in total; with fit=approximate on
+  // quad patches the tolerance-driven fit's result (doc/command_line.md).
+  std::vector<long long> controls;
+  long long total_controls = 0;
+  for (const quadpart::Bspline_surface& b : s.surfaces()) {
+    controls.push_back(static_cast<long long>(b.num_control_points_u()) * b.num_control_points_v());
+    total_controls += controls.back();
+  }
+  f["control_points"] = controls;
+  f["control_points_total"] = total_controls;
+  const quadpart::Tolerance_fit& t = s.patches.tolerance;
+  if (!s.trimmed() && t.used)
+    f["tolerance"] = {{"asked", t.asked}, {"reached", t.reached}, {"rounds", t.rounds},
+                      {"patches_at_data", t.patches_at_data}};
   return f;
 }
 
