@@ -66,6 +66,9 @@ static void run_tracing_pipeline(const P& p, const quadpart::Quad_mesh& m, Visit
   r.stages.push_back({{"name", x.name}, {"global_cost", x.global_cost}, {"paths", x.paths}, {"patches", x.patches}});
 }
 
+//! Graphs evaluated per second of enumeration (report.json `graphs_per_s`); 0 without time.
+static double graphs_per_s(std::uint64_t graphs, double ms) { return ms > 0 ? double(graphs) / (ms / 1000.0) : 0.0; }
+
 //! The partition of `setup.pipeline` (all but bimonotone).
 static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Partition_setup& setup, Progress_line& line) {
   using namespace quadpart;
@@ -99,7 +102,9 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Pa
       for (const Sub_mesh_enumeration& x : cm.merge.enumerations)
         if (x.sub_mesh == static_cast<index_t>(k))
           e.push_back({{"iteration", x.iteration}, {"graphs", x.graphs}, {"particles", x.separatrices},
-                       {"free_in", x.free_in}, {"free_out", x.free_out}, {"t_enum_ms", x.t_enum_ms}});
+                       {"free_in", x.free_in}, {"free_out", x.free_out}, {"t_enum_ms", x.t_enum_ms},
+                       {"graphs_per_s", graphs_per_s(x.graphs, x.t_enum_ms)}, {"descent", x.descent},
+                       {"held", x.held}, {"improved", x.improved}, {"quasi_complexity", x.quasi_complexity}});
       subs.push_back({{"faces", s.faces}, {"vertices", s.vertices}, {"depth", s.depth},
                       {"quasi_complexity", s.quasi_complexity}, {"particles", s.particles},
                       {"junctions", s.junctions}, {"note", s.note.empty() ? ordered_json() : ordered_json(s.note)},
@@ -112,7 +117,8 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Pa
       ordered_json per = ordered_json::object();
       for (const Sub_mesh_enumeration& x : cm.merge.enumerations)
         if (x.iteration == it) graphs += x.graphs, t += x.t_enum_ms, per[std::to_string(x.sub_mesh)] = x.graphs;
-      iterations.push_back({{"iteration", it}, {"graphs", graphs}, {"t_enum_ms", t}, {"graphs_per_submesh", per}});
+      iterations.push_back({{"iteration", it}, {"graphs", graphs}, {"t_enum_ms", t}, {"graphs_per_submesh", per},
+                            {"graphs_per_s", graphs_per_s(graphs, t)}});
     }
     double t_cut = 0;
     for (const Cut_record& c : cm.cuts) t_cut += c.t_cut_ms;
@@ -136,13 +142,26 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Pa
                      {"t_cut_graph_cuts_ms", t_cut},
                      {"t_enum_ms", cm.t_enum_ms},
                      {"t_flat_ms", cm.t_flat_ms},
-                     {"t_fallback_ms", cm.t_fallback_ms}};
+                     {"t_fallback_ms", cm.t_fallback_ms},
+                     {"graphs_per_s", graphs_per_s(cm.merge.graphs, cm.t_enum_ms)},
+                     {"most_graphs", cm.merge.most_graphs},
+                     {"graph_bound", cm.merge.graph_bound},
+                     {"seed", cm.seeded ? "pf" : "none"},
+                     {"pf_global_cost", cm.seeded ? ordered_json(cm.pf_cost) : ordered_json()},
+                     {"pf_in_search_space", cm.merge.seed_in_search_space},
+                     {"equals_pf", cm.equals_pf},
+                     {"took_pf", cm.took_pf},
+                     {"cmg_settled", cm.merge.cmg_settled},
+                     {"cmg_reason", cm.merge.cmg_settled ? ordered_json() : ordered_json(cm.merge.cmg_message)},
+                     {"cmg_global_cost", cm.merge.cmg_settled ? ordered_json(cm.merge.cmg_cost) : ordered_json()},
+                     {"started_from_pf", cm.merge.started_from_seed},
+                     {"descent_steps", cm.merge.descent_moves}};
     r.stages.push_back({{"name", "enumeration"}, {"global_cost", cm.converged ? cm.enumeration_cost : cm.global_cost},
                         {"paths", cm.converged ? cm.merge.graph.num_paths() : r.graph.num_paths()},
                         {"patches", cm.converged ? compute_patch_layout(m, cm.merge.graph).num_patches()
                                                  : r.layout.num_patches()}});
-    r.stages.push_back({{"name", cm.converged ? "flat_path_removal" : "fallback_pf"}, {"global_cost", cm.global_cost},
-                        {"paths", r.graph.num_paths()}, {"patches", r.layout.num_patches()}});
+    r.stages.push_back({{"name", cm.converged ? (cm.took_pf ? "pf_guard" : "flat_path_removal") : "fallback_pf"},
+                        {"global_cost", cm.global_cost}, {"paths", r.graph.num_paths()}, {"patches", r.layout.num_patches()}});
     return r;
   } else if (pipeline == "pf") {
     // Thesis 4.2: feature-curve seeds + SC, greedy (or random) path flipping, flat-path removal.

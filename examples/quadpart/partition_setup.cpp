@@ -30,7 +30,7 @@ const std::vector<std::string>& key_order() {
   static const std::vector<std::string> k = {
       "feature_angle", "gamma",     "alpha",        "epsilon",        "crease_angle",       "feature_curve_angle",
       "min_feature_length", "ev_clearance", "eta",  "search",         "seed",               "chi",
-      "max_graphs",    "time_limit_s", "threads",   "nonflatness",    "feature_length",     "feature_neighbours",
+      "max_graphs",    "time_limit_s", "threads",   "enum_seed",      "nonflatness",    "feature_length",     "feature_neighbours",
       "shape",         "planarity", "fit",          "control_ratio",  "features",           "refine"};
   return k;
 }

@@ -63,6 +63,9 @@ namespace quadpart {
 struct Cut_and_merge_options {
   Path_cost_parameters cost;                 //!< α, ε of F(W) (4.1), for every stage and the fallback
   Feature_particle_parameters particles;     //!< ρ, τ, ζ (4.3.3)
+  //! `enum_seed`: pf's graph seeds the merge (its seeds join the particles, the descent
+  //! starts from it, its final graph is taken when better) or, `none`, the thesis alone.
+  Enumeration_seed_options seed;
   //! χ (4.3.2), c_i = length + 1 in U, the energy W_h, W_l, m_1, m_2, λ; U is measured on
   //! the input mesh restricted to each sub-mesh (`Sub_mesh_complexity::restricted`).
   //! `feature_particles` is not read: the particles of 4.3.3 are.
@@ -75,9 +78,9 @@ struct Cut_and_merge_options {
   // Stage switches.
   bool feature_curves = true;                //!< place feature-curve particles (4.3.3)
   bool flat_path_removal = true;             //!< remove flat boundaries (η)
-  //! Options of the `pf` fallback, its own (its ρ is that of 4.2.2.3; its own η: the key `eta`
-  //! of `Pipeline::set` reaches both). Its `cost` is not read: the fallback measures G_W
-  //! with the α, ε above, as the enumeration does.
+  //! Options of the `pf` seed and fallback, their own (ρ is that of 4.2.2.3; the keys `eta`,
+  //! `feature_curve_angle`, `min_feature_length` of `Pipeline::set` reach them too). Its
+  //! `cost` is not read: pf's G_W is measured with the α, ε above, as the enumeration's.
   Path_flipping_partition_options fallback;
 };
 
@@ -108,30 +111,38 @@ struct Cut_and_merge_partition {
   std::vector<Cut_record> cuts;
   Merged_motorcycle_graph merge;    //!< enumerations per sub-mesh and iteration, status
   Feature_curve_particles feature_particles;
+  Particle_set particles;           //!< the particles enumerated (4.3.3 and the seed's, after the extraordinary vertices')
+  bool seeded = false;              //!< pf seeded the merge (`enum_seed` pf)
+  double pf_cost = 0;               //!< G_W of pf's graph (seeded runs)
+  bool took_pf = false;             //!< pf's final graph had the lower G_W and is the result
+  bool equals_pf = false;           //!< the result has pf's edges (seeded runs)
   std::vector<double> theta;        //!< θ(e), degrees
   double t_cut_ms = 0, t_enum_ms = 0, t_flat_ms = 0, t_fallback_ms = 0;
 };
 
 //! The stages of `enum` (thesis Fig. 4.28), each slot `Default` or a replacement model
-//! of `PipelineStage`; `Fallback` runs when the merge does not converge.
+//! of `PipelineStage`, with the pf seed (`enum_seed`) after the particles and its guard
+//! after the removal; `Fallback` runs when the merge does not converge.
 template <class Particles = Default, class Cut = Default, class Merge = Default, class Removal = Default,
           class Fallback = Default>
 using Cut_and_merge_pipeline =
-    Pipeline<typename Default::Get<Particles, Feature_curve_particle_stage>::type,
+    Pipeline<typename Default::Get<Particles, Feature_curve_particle_stage>::type, Pf_seed_stage<Path_flipping_pipeline<>>,
              typename Default::Get<Cut, Mesh_cut_stage>::type, typename Default::Get<Merge, Motorcycle_graph_merge_stage>::type,
-             typename Default::Get<Removal, Flat_path_removal_stage>::type,
+             typename Default::Get<Removal, Flat_path_removal_stage>::type, Pf_guard_stage,
              typename Default::Get<Fallback, Fallback_stage<Path_flipping_pipeline<>>>::type>;
 
-//! `enum` with the options `o`; the fallback is `pf` with `o.fallback` (α, ε: `o.cost`).
+//! `enum` with the options `o`; the seed and the fallback are `pf` with `o.fallback` (α, ε: `o.cost`).
 inline Cut_and_merge_pipeline<> make_cut_and_merge_pipeline(const Cut_and_merge_options& o) {
   Cut_and_merge_pipeline<> p;
   p.cost = o.cost;
   p.stage<0>().options = o.particles;
-  p.stage<1>().options = o.cut;
-  p.stage<2>().options = o.merge;
-  p.stage<3>().options = o.removal;
-  p.stage<4>().pipeline = make_path_flipping_pipeline(o.fallback);
-  p.enable<0>(o.feature_curves), p.enable<3>(o.flat_path_removal);
+  p.stage<1>().options = o.seed;
+  p.stage<1>().pipeline = make_path_flipping_pipeline(o.fallback);
+  p.stage<2>().options = o.cut;
+  p.stage<3>().options = o.merge;
+  p.stage<4>().options = o.removal;
+  p.stage<6>().pipeline = make_path_flipping_pipeline(o.fallback);
+  p.enable<0>(o.feature_curves), p.enable<4>(o.flat_path_removal);
   return p;
 }
 
@@ -150,6 +161,8 @@ inline Cut_and_merge_partition cut_and_merge_partition(const Quad_mesh& m, Pipel
   r.removed_paths = c.converged ? s.removed_paths : 0;
   r.junctions_before = c.junctions_before, r.junctions_after = c.junctions_after, r.cuts = std::move(c.cut.cuts);
   r.merge = std::move(c.merge), r.feature_particles = std::move(c.feature_particles), r.theta = std::move(s.theta);
+  r.particles = std::move(c.particles);
+  r.seeded = r.merge.seeded, r.pf_cost = c.pf_cost, r.took_pf = c.took_pf, r.equals_pf = c.equals_pf;
   r.t_cut_ms = c.t_cut_ms, r.t_enum_ms = c.t_enum_ms, r.t_fallback_ms = c.t_fallback_ms;
   for (const Stage_record& x : s.stages)
     if (x.name == Flat_path_removal_stage::name) r.t_flat_ms = x.milliseconds;

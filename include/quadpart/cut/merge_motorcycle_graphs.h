@@ -31,13 +31,33 @@
 //! a sub-mesh whose free particles changed is enumerated again, i.e. all of them count
 //! as linked. This finds at least as good a graph per step (a superset of the thesis'
 //! search space) and needs no rule for which particles are linked; it costs the
-//! enumeration of the whole sub-mesh with its free particles. The number of CMG
-//! iterations is bounded (`max_iterations`); the thesis notes that CMG "may not always
-//! converge" and proposes no rule, so a non-converged merge is reported as such
-//! (`Merge_status`) and the caller falls back (partition_cut_and_merge.h).
+//! enumeration of the whole sub-mesh with its free particles.
+//!
+//! Bounds (χ): free particles count towards U. An enumeration whose U (Σ log2 length(S_i)
+//! over the separatrices it enumerates, free ones included, measured with them) exceeds
+//! χ + 2 is not run, and no enumeration may reach more than 2^(χ+2) graphs
+//! (`Merge_options::chi`); either ends PMG/CMG unsettled. PMG/CMG also ends unsettled
+//! when a sub-mesh is offered a set of free particles it had before (a cycle: the sweeps
+//! would repeat) or after `max_iterations` sweeps. The thesis notes that CMG "may not
+//! always converge" and proposes no rule.
+//!
+//! Seeded descent (termination by G_W): with a seed graph (`merge_motorcycle_graphs`'
+//! `seed`, the `pf` pipeline's graph, whose particles are among `particles`), the start is
+//! the better of the settled PMG/CMG union and the seed. Then every sub-mesh in turn is
+//! enumerated with its boundary held: the free particles entering it are those of the
+//! current graph, a separatrix that leaves it must leave (x = length) exactly when its
+//! current track does, and the current tracks are the incumbent of branch-and-bound. A
+//! better optimum replaces the sub-mesh's tracks when the whole graph stays valid (A1–A4),
+//! so G_W falls strictly with every accepted step and the descent ends; sweeps go on until
+//! one changes nothing (or `max_iterations` sweeps). When an enumeration would exceed χ,
+//! the tracks with the most candidate positions are held at their current coordinates
+//! until U ≤ χ. The result is never worse than the seed: G_W(merge) ≤ G_W(seed).
 #ifndef QUADPART_CUT_MERGE_MOTORCYCLE_GRAPHS_H
 #define QUADPART_CUT_MERGE_MOTORCYCLE_GRAPHS_H
 
+#include <quadpart/cut/internal/descend_sub_meshes.h>
+#include <quadpart/cut/internal/whole_tracks.h>
+#include <quadpart/cut/merged_motorcycle_graph.h>
 #include <quadpart/cut/sub_mesh_base_complex.h>
 #include <quadpart/enumeration/enumerate_motorcycle_graphs.h>
 #include <quadpart/enumeration/motorcycle_graph_validity.h>
@@ -48,79 +68,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace quadpart {
-
-//! Options of `merge_motorcycle_graphs`.
-struct Merge_options {
-  //! Rule (B4′), cost (α, ε), threads and branch-and-bound of every sub-mesh
-  //! enumeration; `max_graphs` and `time_limit_s` bound all enumerations together.
-  Enumeration_options enumeration;
-  //! Bound on the iterations (1 = PMG, then CMG sweeps).
-  index_t max_iterations = 32;
-  //! Called after every sub-mesh enumeration (stage "enumeration"; `done` counts the
-  //! enumerations, `total` is the number of sub-meshes, `graphs` all graphs so far).
-  Progress_callback progress;
-};
-
-//! One enumeration of one sub-mesh (a cell of Table 4.1: mc#_k of iteration i#).
-struct Sub_mesh_enumeration {
-  index_t sub_mesh = 0;
-  index_t iteration = 0;     //!< 1 = PMG, ≥ 2 = CMG
-  index_t separatrices = 0;  //!< particles enumerated (own and free)
-  index_t free_in = 0;       //!< free particles entering
-  index_t free_out = 0;      //!< tracks of the optimum going beyond the cut
-  double quasi_complexity = 0;  //!< U of this base complex (free particles included)
-  std::uint64_t graphs = 0;  //!< graphs enumerated (valid vectors reached)
-  double cost = 0;           //!< G_W of the sub-mesh optimum
-  double t_enum_ms = 0;
-};
-
-//! How a merge ended.
-enum class Merge_status : std::uint8_t {
-  converged,          //!< no free particle left; whole-mesh tracks valid
-  max_iterations,     //!< CMG did not settle within `max_iterations`
-  max_graphs,         //!< the graph budget ran out
-  time_limit,         //!< the time budget ran out
-  no_valid_tracks,    //!< a sub-mesh with its free particles has no valid tracks
-  invalid_whole_graph //!< settled, but the union fails A1–A4 or the layout checks
-};
-
-inline const char* merge_status_name(Merge_status s) {
-  switch (s) {
-  case Merge_status::converged: return "converged";
-  case Merge_status::max_iterations: return "max_iterations";
-  case Merge_status::max_graphs: return "max_graphs";
-  case Merge_status::time_limit: return "time_limit_s";
-  case Merge_status::no_valid_tracks: return "no_valid_tracks";
-  default: return "invalid_whole_graph";
-  }
-}
-
-//! The merged graph and the figures of Table 4.1.
-struct Merged_motorcycle_graph {
-  Merge_status status = Merge_status::converged;
-  std::string message;                     //!< why, when not converged
-  bool converged() const { return status == Merge_status::converged; }
-  //! The union of the tracks (complete only when the sub-meshes settled).
-  Motorcycle_graph graph;
-  //! x on the whole mesh's base complex (with the same particles), when every track
-  //! ends at a junction of it; empty otherwise.
-  std::vector<index_t> whole_coordinates;
-  Track_validity whole_validity;           //!< A1–A4 of `whole_coordinates`
-  //! The vertices where free particles entered a sub-mesh in the final state: extra
-  //! candidate positions of the whole mesh's coordinates (`whole_coordinates`).
-  std::vector<char> entry_vertex;
-  bool layout_valid = false;               //!< `compute_patch_layout(graph).checks.all()`
-  std::vector<Sub_mesh_enumeration> enumerations;  //!< in the order run
-  index_t iterations = 0;                  //!< sweeps that enumerated something
-  std::uint64_t graphs = 0;                //!< over all enumerations
-  index_t free_particles = 0;              //!< free particles whose sub-mesh has not taken them in
-  double t_enum_ms = 0;
-};
 
 namespace internal {
 
@@ -135,14 +91,18 @@ struct Merge_part_state {
 
 } // namespace internal
 
-//! Merges by PMG and CMG (file comment).
+//! Merges by PMG and CMG, then the seeded descent when `seed` is given (file comment).
 //! \param theta θ(e), degrees
 //! \param particles the input's particles (cut/sub_mesh_base_complex.h)
 //! \param vertex_part per vertex its sub-mesh, 0 … num_parts − 1 (null_index: isolated)
+//! \param seed a valid motorcycle graph whose paths are tracks of `particles` (or null)
+//! \param seed_vertices per vertex (or empty): extra candidate positions of every
+//!        enumeration, e.g. where the seed's tracks end
 inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const std::vector<double>& theta,
                                                        const Particle_set& particles,
                                                        const std::vector<index_t>& vertex_part, index_t num_parts,
-                                                       const Merge_options& o = {}) {
+                                                       const Merge_options& o = {}, const Motorcycle_graph* seed = nullptr,
+                                                       const std::vector<char>& seed_vertices = {}) {
   using Clock = std::chrono::steady_clock;
   const Quad_topology& t = m.topology;
   if (static_cast<index_t>(vertex_part.size()) != t.num_vertices())
@@ -155,6 +115,9 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
   std::vector<internal::Merge_part_state> state(num_parts);
   std::vector<std::vector<index_t>> own(num_parts);
   for (index_t h : particles.seeds) own[vertex_part[t.origin(h)]].push_back(h);
+  const std::uint64_t bound = internal::enumeration_graph_bound(o.chi);
+  res.graph_bound = bound;
+  std::vector<char> extra(t.num_vertices(), 0);  // scratch: candidate positions of one enumeration
 
   auto desired_incoming = [&](index_t k) {
     std::vector<index_t> in;
@@ -168,8 +131,53 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
     res.status = s;
     res.message = std::move(msg);
   };
+  auto cmg_unsettled = [&](Merge_status s, std::string msg) {
+    res.cmg_status = s;
+    res.cmg_message = std::move(msg);
+  };
+  auto report_progress = [&](index_t k, index_t iteration, const char* what) {
+    if (!o.progress) return;
+    Progress_event e;
+    e.stage = "enumeration";
+    e.done = res.enumerations.size();
+    e.total = static_cast<std::size_t>(num_parts);
+    e.graphs = res.graphs;
+    e.detail = std::string(what) + (iteration == 1 ? "" : " iteration " + std::to_string(iteration)) + ", sub-mesh " +
+               std::to_string(k + 1) + " of " + std::to_string(num_parts) + ", " + std::to_string(res.graphs) + " graphs";
+    o.progress(e);
+  };
+  // The limits of the next enumeration; false (and the merge fails) when one is spent.
+  auto limits = [&](Enumeration_options& eo, index_t k) {
+    if (res.graphs >= o.enumeration.max_graphs) {
+      fail(Merge_status::max_graphs, "max_graphs reached before sub-mesh " + std::to_string(k));
+      return false;
+    }
+    eo.max_graphs = std::min(o.enumeration.max_graphs - res.graphs, bound);
+    eo.time_limit_s = o.enumeration.time_limit_s - seconds();
+    if (!(eo.time_limit_s > 0)) {
+      fail(Merge_status::time_limit, "time_limit_s reached before sub-mesh " + std::to_string(k));
+      return false;
+    }
+    return true;
+  };
+  // An enumeration stopped by a limit: the user's (the merge fails) or the graph bound.
+  auto stopped = [&](const Enumeration_result& r, index_t k, index_t iteration, index_t n) {
+    const std::string where = " in sub-mesh " + std::to_string(k) + " (iteration " + std::to_string(iteration) + ", " +
+                              std::to_string(n) + " particles)";
+    if (r.stop == Enumeration_stop::time_limit) fail(Merge_status::time_limit, "time_limit_s reached" + where);
+    else if (res.graphs >= o.enumeration.max_graphs) fail(Merge_status::max_graphs, "max_graphs reached" + where);
+    return "2^(chi+2) = " + std::to_string(bound) + " graphs reached" + where;
+  };
+  auto record = [&](Sub_mesh_enumeration& rec, const Enumeration_result& r, Clock::time_point start) {
+    rec.graphs = r.graphs;
+    rec.t_enum_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    res.graphs += r.graphs;
+    res.t_enum_ms += rec.t_enum_ms;
+    res.most_graphs = std::max(res.most_graphs, r.graphs);
+  };
 
-  // One enumeration of sub-mesh k with the free particles `incoming`; false on failure.
+  // PMG/CMG: one enumeration of sub-mesh k with the free particles `incoming`. Returns 1
+  // when done, 0 when PMG/CMG cannot go on (cmg_status), −1 when the merge fails.
   auto process = [&](index_t k, std::vector<index_t> incoming, index_t iteration) {
     const auto start = Clock::now();
     internal::Merge_part_state& st = state[k];
@@ -188,52 +196,38 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
     rec.free_in = static_cast<index_t>(incoming.size());
     if (n == 0) {
       res.enumerations.push_back(rec);
-      return true;
+      return 1;
     }
     const Base_complex bc = compute_sub_mesh_base_complex(m, vertex_part, k, st.starts, particles.stop_vertex);
     Enumeration_options eo = o.enumeration;
     eo.lower_bounds.assign(n, 0);
     for (index_t i = static_cast<index_t>(own[k].size()); i < n; ++i) eo.lower_bounds[i] = 1;
-    if (!incoming.empty()) {
-      // Entry vertices are candidate positions of every separatrix through them, so
-      // that two free particles entering head-on can meet there (a crack on the cut).
-      eo.extra_junction_vertices.assign(t.num_vertices(), 0);
-      for (index_t h : incoming) eo.extra_junction_vertices[t.target(h)] = 1;
-    }
-    if (res.graphs >= o.enumeration.max_graphs) {
-      fail(Merge_status::max_graphs, "max_graphs reached before sub-mesh " + std::to_string(k));
-      return false;
-    }
-    eo.max_graphs = o.enumeration.max_graphs - res.graphs;
-    eo.time_limit_s = o.enumeration.time_limit_s - seconds();
-    if (!(eo.time_limit_s > 0)) {
-      fail(Merge_status::time_limit, "time_limit_s reached before sub-mesh " + std::to_string(k));
-      return false;
-    }
+    // Entry vertices are candidate positions of every separatrix through them, so that
+    // two free particles entering head-on can meet there (a crack on the cut).
+    std::vector<index_t> touched;
+    for (index_t h : incoming) extra[t.target(h)] = 1, touched.push_back(t.target(h));
+    if (!incoming.empty()) eo.extra_junction_vertices = extra;
+    for (index_t v : touched) extra[v] = 0;
+    if (!limits(eo, k)) return -1;
     Motorcycle_graph_enumerator e(m, bc, theta, eo);
-    const Enumeration_result r = e.optimum();
-    res.graphs += r.graphs;
     const Separatrix_coordinates& c = e.coordinates();
-    for (index_t i = 0; i < n; ++i) rec.quasi_complexity += std::log2(double(std::max<index_t>(1, c.length(i))));
-    rec.graphs = r.graphs;
-    rec.t_enum_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    res.t_enum_ms += rec.t_enum_ms;
+    rec.quasi_complexity = internal::enumerated_complexity(c, eo.lower_bounds, {});
+    const Enumeration_result r = e.optimum();
+    record(rec, r, start);
+    res.enumerations.push_back(rec);
     if (!r.converged) {
-      res.enumerations.push_back(rec);
-      fail(r.stop == Enumeration_stop::time_limit ? Merge_status::time_limit : Merge_status::max_graphs,
-           std::string(r.stop == Enumeration_stop::time_limit ? "time_limit_s" : "max_graphs") +
-               " reached in sub-mesh " + std::to_string(k) + " (iteration " + std::to_string(iteration) + ", " +
-               std::to_string(n) + " particles)");
-      return false;
+      const std::string why = stopped(r, k, iteration, n);
+      if (res.status != Merge_status::converged) return -1;
+      cmg_unsettled(Merge_status::max_graphs, why);
+      return 0;
     }
     if (r.best.empty()) {
-      res.enumerations.push_back(rec);
-      fail(Merge_status::no_valid_tracks, "sub-mesh " + std::to_string(k) + " has no valid tracks with its " +
-                                              std::to_string(incoming.size()) + " free particles (iteration " +
-                                              std::to_string(iteration) + ")");
-      return false;
+      cmg_unsettled(Merge_status::no_valid_tracks, "sub-mesh " + std::to_string(k) + " has no valid tracks with its " +
+                                                       std::to_string(incoming.size()) + " free particles (iteration " +
+                                                       std::to_string(iteration) + ")");
+      return 0;
     }
-    rec.cost = r.best_cost;
+    res.enumerations.back().cost = r.best_cost;
     for (index_t i = 0; i < n; ++i) {
       const Separatrix& s = bc.separatrices[i];
       const index_t p = c.position(i, r.best[i]);
@@ -243,149 +237,172 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
         st.outgoing.push_back(s.halfedges.back());
       }
     }
-    rec.free_out = static_cast<index_t>(st.outgoing.size());
-    res.enumerations.push_back(rec);
-    return true;
+    res.enumerations.back().free_out = static_cast<index_t>(st.outgoing.size());
+    return 1;
   };
 
+  const Base_complex whole = compute_sub_mesh_base_complex(m, {}, 0, particles.seeds, particles.stop_vertex);
+  std::vector<index_t> x_scratch;
+  auto whole_valid = [&](const std::vector<index_t>& length) {
+    return internal::check_whole_tracks(m, whole, length, x_scratch).valid();
+  };
+  auto whole_cost = [&](const std::vector<index_t>& length) {
+    return internal::whole_tracks_cost(t, whole, length, theta, o.enumeration.cost);
+  };
+
+  // --- PMG, CMG ---------------------------------------------------------------------
   bool settled = false;
-  for (index_t iteration = 1; iteration <= o.max_iterations && !settled; ++iteration) {
-    bool any = false;
-    for (index_t k = 0; k < num_parts; ++k) {
-      std::vector<index_t> in = desired_incoming(k);
-      if (state[k].processed && in == state[k].incoming) continue;
-      any = true;
-      const bool ok = process(k, std::move(in), iteration);
-      if (o.progress) {
-        Progress_event e;
-        e.stage = "enumeration";
-        e.done = res.enumerations.size();
-        e.total = static_cast<std::size_t>(num_parts);
-        e.graphs = res.graphs;
-        e.detail = (iteration == 1 ? "PMG" : "CMG iteration " + std::to_string(iteration)) + ", sub-mesh " +
-                   std::to_string(k + 1) + " of " + std::to_string(num_parts) + ", " + std::to_string(res.graphs) +
-                   " graphs";
-        o.progress(e);
+  index_t iteration = 1;
+  {
+    std::vector<std::set<std::vector<index_t>>> offered(num_parts);
+    bool going = true;
+    for (; iteration <= o.max_iterations && going && !settled; ++iteration) {
+      bool any = false;
+      for (index_t k = 0; k < num_parts && going; ++k) {
+        std::vector<index_t> in = desired_incoming(k);
+        if (state[k].processed && in == state[k].incoming) continue;
+        if (!offered[k].insert(in).second) {
+          cmg_unsettled(Merge_status::max_iterations, "CMG cycles: sub-mesh " + std::to_string(k) +
+                                                          " is offered free particles it had before (iteration " +
+                                                          std::to_string(iteration) + ")");
+          going = false;
+          break;
+        }
+        any = true;
+        const int ok = process(k, std::move(in), iteration);
+        report_progress(k, iteration, iteration == 1 ? "PMG" : "CMG");
+        if (ok < 0) {
+          res.iterations = iteration;
+          return res;
+        }
+        if (ok == 0) going = false;
       }
-      if (!ok) {
-        res.iterations = iteration;
-        return res;
+      if (any) res.iterations = iteration;
+      settled = going && !any;
+    }
+    if (going && !settled) {
+      // The last sweep may still have settled everything.
+      settled = true;
+      for (index_t k = 0; k < num_parts && settled; ++k) settled = desired_incoming(k) == state[k].incoming;
+      if (!settled) cmg_unsettled(Merge_status::max_iterations, "CMG did not settle in " + std::to_string(o.max_iterations) + " iterations");
+    }
+    for (index_t k = 0; k < num_parts; ++k) {
+      const std::vector<index_t> in = desired_incoming(k);
+      for (index_t h : in)
+        if (!std::binary_search(state[k].incoming.begin(), state[k].incoming.end(), h)) ++res.free_particles;
+    }
+    if (!settled && res.cmg_message.empty()) cmg_unsettled(Merge_status::max_iterations, "CMG did not settle");
+  }
+
+  // The union as whole tracks: follow every particle from its seed through the
+  // sub-meshes it entered (a seed halfedge leaving one sub-mesh is also the first
+  // halfedge of its continuation in the next: pieces are looked up by (sub-mesh,
+  // halfedge)); each must run along the particle's whole separatrix.
+  std::vector<index_t> length;
+  bool have = false;
+  if (settled) {
+    std::vector<index_t> seed_piece(t.num_halfedges(), null_index), entry_piece(t.num_halfedges(), null_index);
+    for (index_t k = 0; k < num_parts; ++k)
+      for (index_t i = 0; i < static_cast<index_t>(state[k].starts.size()); ++i) {
+        const index_t h = state[k].starts[i];
+        (vertex_part[t.origin(h)] == k ? seed_piece : entry_piece)[h] = i;
+      }
+    length.assign(particles.seeds.size(), 0);
+    bool mapped = true;
+    for (std::size_t s = 0; s < particles.seeds.size() && mapped; ++s) {
+      std::vector<index_t> w;
+      index_t h = particles.seeds[s];
+      for (index_t pieces = 0; pieces <= t.num_halfedges(); ++pieces) {
+        const index_t k = vertex_part[pieces == 0 ? t.origin(h) : t.target(h)];
+        const index_t i = (pieces == 0 ? seed_piece : entry_piece)[h];
+        if (i == null_index) break;  // not reached when settled
+        const std::vector<index_t>& tr = state[k].tracks[i];
+        w.insert(w.end(), tr.begin() + (pieces == 0 ? 0 : 1), tr.end());
+        if (!state[k].free[i]) break;
+        h = tr.back();
+      }
+      const Separatrix& sep = whole.separatrices[s];
+      mapped = static_cast<index_t>(w.size()) <= sep.length() && std::equal(w.begin(), w.end(), sep.halfedges.begin());
+      length[s] = static_cast<index_t>(w.size());
+    }
+    res.cmg_settled = mapped && whole_valid(length);
+    if (res.cmg_settled) {
+      have = true;
+      res.cmg_cost = internal::dequantize_cost(whole_cost(length));
+    } else {
+      cmg_unsettled(Merge_status::invalid_whole_graph, mapped ? "the merged tracks are invalid (A1-A4) on the whole mesh"
+                                                              : "the merged tracks are not tracks of the whole base complex");
+    }
+  }
+
+  // --- the seed, and the descent ------------------------------------------------------
+  // A seed graph may leave particles without a track where x = 0 is no valid track (A3):
+  // pf's flat-path removal takes whole paths away. Such particles are *removed*: the
+  // descent and the result use the other particles only (their separatrices are traced
+  // alone, so the others' do not change).
+  Particle_set active = particles;
+  std::vector<std::vector<index_t>> active_own = own;
+  Base_complex active_whole;
+  bool reduced = false;
+  if (seed) {
+    res.seeded = true;
+    std::vector<index_t> seed_length;
+    if (internal::whole_tracks_of_graph(t, particles, whole, *seed, seed_length)) {
+      std::vector<char> removed(particles.seeds.size(), 0);
+      for (std::size_t s = 0; s < seed_length.size(); ++s) {
+        const index_t op = whole.separatrices[s].opposite;
+        removed[s] = seed_length[s] == 0 && (op == null_index || seed_length[op] != whole.separatrices[op].length());
+      }
+      Particle_set kept;
+      kept.stop_vertex = particles.stop_vertex;
+      std::vector<index_t> kept_length;
+      for (std::size_t s = 0; s < seed_length.size(); ++s)
+        if (!removed[s])
+          kept.seeds.push_back(particles.seeds[s]), kept.feature.push_back(particles.feature[s]),
+              kept_length.push_back(seed_length[s]);
+      const bool some = kept.seeds.size() < particles.seeds.size();
+      Base_complex kept_whole = some ? compute_sub_mesh_base_complex(m, {}, 0, kept.seeds, kept.stop_vertex) : Base_complex{};
+      const Base_complex& kw = some ? kept_whole : whole;
+      res.seed_in_search_space = internal::check_whole_tracks(m, kw, kept_length, x_scratch).valid();
+      if (res.seed_in_search_space) {
+        const std::int64_t sc = internal::whole_tracks_cost(t, kw, kept_length, theta, o.enumeration.cost);
+        res.seed_cost = internal::dequantize_cost(sc);
+        if (!have || sc < whole_cost(length)) {
+          length = std::move(kept_length), res.started_from_seed = true, reduced = some;
+          if (some) {
+            active = std::move(kept), active_whole = std::move(kept_whole);
+            for (std::vector<index_t>& v : active_own) v.clear();
+            for (index_t h : active.seeds) active_own[vertex_part[t.origin(h)]].push_back(h);
+          }
+        }
+        have = true;
       }
     }
-    if (any) res.iterations = iteration;
-    settled = !any;
   }
-  if (!settled) {
-    // The last sweep may still have settled everything.
-    settled = true;
-    for (index_t k = 0; k < num_parts && settled; ++k) settled = desired_incoming(k) == state[k].incoming;
-  }
-  for (index_t k = 0; k < num_parts; ++k) {
-    const std::vector<index_t> in = desired_incoming(k);
-    for (index_t h : in)
-      if (!std::binary_search(state[k].incoming.begin(), state[k].incoming.end(), h)) ++res.free_particles;
-  }
-  if (!settled) {
-    fail(Merge_status::max_iterations, "CMG did not settle in " + std::to_string(o.max_iterations) + " iterations (" +
-                                           std::to_string(res.free_particles) + " free particles left)");
+  if (!have) {
+    fail(res.cmg_status == Merge_status::converged ? Merge_status::invalid_whole_graph : res.cmg_status, res.cmg_message);
     return res;
   }
-
-  // Assemble: follow every particle from its seed through the sub-meshes it entered.
-  // A seed halfedge leaving one sub-mesh is also the first halfedge of its continuation
-  // in the next: pieces are looked up by (sub-mesh, halfedge), the sub-mesh being that
-  // of the seed vertex for the first piece and that of the entry vertex afterwards.
-  std::vector<index_t> seed_piece(t.num_halfedges(), null_index), entry_piece(t.num_halfedges(), null_index);
-  for (index_t k = 0; k < num_parts; ++k)
-    for (index_t i = 0; i < static_cast<index_t>(state[k].starts.size()); ++i) {
-      const index_t h = state[k].starts[i];
-      (vertex_part[t.origin(h)] == k ? seed_piece : entry_piece)[h] = i;
-    }
-  Motorcycle_graph& g = res.graph;
-  g.edge_on_graph.assign(t.num_edges(), 0);
-  g.edge_path.assign(t.num_edges(), null_index);
-  for (index_t e = 0; e < t.num_edges(); ++e) g.edge_on_graph[e] = t.is_boundary_edge(e) ? 1 : 0;
-  std::vector<index_t> track_length(particles.seeds.size(), 0);
-  for (std::size_t s = 0; s < particles.seeds.size(); ++s) {
-    Motorcycle_path w;
-    w.kind = particles.feature[s] ? Seed_kind::extra_seed : Seed_kind::extraordinary_vertex;
-    w.seed_halfedge = particles.seeds[s];
-    w.seed_vertex = t.origin(w.seed_halfedge);
-    index_t h = w.seed_halfedge;
-    for (index_t pieces = 0; pieces <= t.num_halfedges(); ++pieces) {
-      const index_t k = vertex_part[pieces == 0 ? t.origin(h) : t.target(h)];
-      const index_t i = (pieces == 0 ? seed_piece : entry_piece)[h];
-      if (i == null_index) break;  // not reached when settled
-      const std::vector<index_t>& tr = state[k].tracks[i];
-      w.halfedges.insert(w.halfedges.end(), tr.begin() + (pieces == 0 ? 0 : 1), tr.end());
-      if (!state[k].free[i]) break;
-      h = tr.back();
-    }
-    track_length[s] = static_cast<index_t>(w.halfedges.size());
-    if (w.halfedges.empty()) continue;
-    w.vertices.push_back(w.seed_vertex);
-    for (index_t x : w.halfedges) w.vertices.push_back(t.target(x));
-    const index_t v = w.vertices.back();
-    w.end = particles.stop_vertex[v] ? Path_end::extraordinary_vertex
-            : t.is_boundary_vertex(v) ? Path_end::boundary : Path_end::traced_vertex;
-    w.end_time = static_cast<std::int64_t>(w.halfedges.size());
-    const index_t id = static_cast<index_t>(g.paths.size());
-    for (index_t x : w.halfedges) {
-      g.edge_on_graph[t.edge(x)] = 1;
-      if (g.edge_path[t.edge(x)] == null_index) g.edge_path[t.edge(x)] = id;
-    }
-    g.paths.push_back(std::move(w));
-  }
-  // Blocking paths: the path through the end vertex (for the editors of 4.2.3).
-  {
-    std::vector<index_t> through(t.num_vertices(), null_index);
-    for (index_t p = 0; p < static_cast<index_t>(g.paths.size()); ++p)
-      for (std::size_t q = 0; q + 1 < g.paths[p].vertices.size(); ++q)
-        if (through[g.paths[p].vertices[q]] == null_index) through[g.paths[p].vertices[q]] = p;
-    for (Motorcycle_path& w : g.paths)
-      if (w.end == Path_end::traced_vertex) w.blocking_path = through[w.vertices.back()];
+  const Base_complex& w = reduced ? active_whole : whole;
+  res.removed_particles = static_cast<index_t>(particles.seeds.size() - active.seeds.size());
+  res.seeds = active.seeds;
+  if (res.seed_in_search_space) {
+    const int d = internal::descend_sub_meshes(m, theta, active, vertex_part, num_parts, w, o, bound, active_own,
+                                               seed_vertices, length, iteration, res, seconds, report_progress);
+    if (d < 0) return res;
   }
 
-  // Whole-mesh check: the tracks as coordinates of the whole mesh's base complex.
-  const Base_complex whole = compute_sub_mesh_base_complex(m, {}, 0, particles.seeds, particles.stop_vertex);
-  // The entry vertices of free particles are candidate positions here too (a crack on
-  // a cut is a track end there).
-  std::vector<char> entry(t.num_vertices(), 0);
-  for (const internal::Merge_part_state& st : state)
-    for (index_t h : st.incoming) entry[t.target(h)] = 1;
-  const Separatrix_coordinates wc = compute_separatrix_coordinates(m, whole, &entry);
-  res.entry_vertex = entry;
-  std::vector<index_t> x(particles.seeds.size(), 0);
-  bool mapped = true;
-  for (std::size_t s = 0; s < particles.seeds.size() && mapped; ++s) {
-    const index_t i = static_cast<index_t>(s);
-    const index_t len = track_length[s];
-    if (len > whole.separatrices[s].length()) { mapped = false; break; }
-    index_t j = 0;
-    while (j <= wc.length(i) && wc.position(i, j) < len) ++j;
-    if (j > wc.length(i) || wc.position(i, j) != len) mapped = false;
-    else x[s] = j;
-  }
-  if (mapped) {
-    // The tracks are prefixes of the whole separatrices (same straight walks).
-    for (const Motorcycle_path& w : g.paths) {
-      const std::size_t s = static_cast<std::size_t>(
-          std::find(particles.seeds.begin(), particles.seeds.end(), w.seed_halfedge) - particles.seeds.begin());
-      for (std::size_t q = 0; q < w.halfedges.size() && mapped; ++q) mapped = whole.separatrices[s].halfedges[q] == w.halfedges[q];
-    }
-  }
-  if (mapped) {
-    res.whole_coordinates = x;
-    res.whole_validity = check_motorcycle_tracks(wc, x);
-  } else {
-    res.whole_validity.rule = Track_rule::out_of_range;
-  }
-  res.layout_valid = compute_patch_layout(m, g).checks.all();
+  // The result: the graph, its whole-mesh coordinates and layout.
+  res.graph = internal::whole_tracks_graph(m, active, w, length);
+  res.whole_validity = internal::check_whole_tracks(m, w, length, res.whole_coordinates);
+  res.entry_vertex.assign(t.num_vertices(), 0);
+  for (std::size_t s = 0; s < length.size(); ++s)
+    if (length[s] > 0) res.entry_vertex[t.target(w.separatrices[s].halfedges[length[s] - 1])] = 1;
+  res.layout_valid = compute_patch_layout(m, res.graph).checks.all();
   if (!res.whole_validity.valid() || !res.layout_valid)
-    fail(Merge_status::invalid_whole_graph,
-         std::string("the merged tracks are ") + (!mapped ? "not tracks of the whole base complex"
-                                                 : !res.whole_validity.valid() ? "invalid (A1-A4) on the whole mesh"
-                                                                                : "not a valid patch layout"));
+    fail(Merge_status::invalid_whole_graph, std::string("the merged tracks are ") +
+                                                (!res.whole_validity.valid() ? "invalid (A1-A4) on the whole mesh"
+                                                                             : "not a valid patch layout"));
   return res;
 }
 

@@ -73,6 +73,15 @@ struct Enumeration_options {
   //! cut-and-merge (cut/merge_motorcycle_graphs.h) for free particles entering a
   //! sub-mesh, which may not stop at their start (thesis 4.3.2, PMG).
   std::vector<index_t> lower_bounds;
+  //! Initial upper bounds, one per separatrix (empty: all length(S_i)). With equal lower
+  //! and upper bounds a coordinate is fixed (cut-and-merge: tracks held while the others
+  //! are enumerated, and tracks that must or must not leave a sub-mesh).
+  std::vector<index_t> upper_bounds;
+  //! A valid coordinate vector known beforehand (empty: none): `optimum` starts from it
+  //! as the incumbent of branch-and-bound and returns it when nothing enumerated is
+  //! better (ties, as always, by the lexicographically smallest x). The caller vouches
+  //! for its validity (`check_motorcycle_tracks`) and its bounds.
+  std::vector<index_t> incumbent;
   //! Per vertex (empty: none): internal vertices of separatrices made junctions even
   //! where nothing crosses (`compute_separatrix_coordinates`).
   std::vector<char> extra_junction_vertices;
@@ -103,9 +112,10 @@ public:
         costs_(m_, bc_, c_, theta_deg, options.cost), options_(options),
         order_(internal::search_order(c_, options.order)) {
     if (options.threads == 0) throw Invalid_parameter("threads must be at least 1");
-    if (!options.lower_bounds.empty() && static_cast<index_t>(options.lower_bounds.size()) != c_.size())
-      throw Invalid_parameter("lower_bounds: " + std::to_string(options.lower_bounds.size()) + " given for " +
-                              std::to_string(c_.size()) + " separatrices");
+    for (const std::vector<index_t>* v : {&options.lower_bounds, &options.upper_bounds, &options.incumbent})
+      if (!v->empty() && static_cast<index_t>(v->size()) != c_.size())
+        throw Invalid_parameter("lower_bounds, upper_bounds, incumbent: " + std::to_string(v->size()) + " given for " +
+                                std::to_string(c_.size()) + " separatrices");
     if (!(options.time_limit_s > 0)) throw Invalid_parameter("time_limit_s must be positive");
   }
   explicit Motorcycle_graph_enumerator(const Quad_mesh& m, const Enumeration_options& options = {})
@@ -119,6 +129,18 @@ public:
   double cost(const std::vector<index_t>& x) const { return internal::dequantize_cost(costs_.total(x)); }
   Motorcycle_graph graph(const std::vector<index_t>& x) const { return tracks_to_motorcycle_graph(m_, bc_, c_, x); }
   std::vector<std::uint8_t> edge_flags(const std::vector<index_t>& x) const { return track_edge_flags(m_, bc_, c_, x); }
+
+  //! Replaces the initial bounds and the incumbent (`Enumeration_options`), for a search
+  //! whose bounds depend on the coordinates (cut-and-merge: tracks held, exits kept).
+  //! \throws Invalid_parameter for a vector of the wrong size
+  void restrict(std::vector<index_t> lower, std::vector<index_t> upper, std::vector<index_t> incumbent) {
+    for (const std::vector<index_t>* v : {&lower, &upper, &incumbent})
+      if (!v->empty() && static_cast<index_t>(v->size()) != c_.size())
+        throw Invalid_parameter("restrict: " + std::to_string(v->size()) + " given for " + std::to_string(c_.size()) +
+                                " separatrices");
+    options_.lower_bounds = std::move(lower), options_.upper_bounds = std::move(upper);
+    options_.incumbent = std::move(incumbent);
+  }
 
   //! The naive enumerator: every x in Π [0, length(S_i)], filtered by A1–A4. Serial.
   template <typename Visitor = Default_enumeration_visitor>
@@ -194,10 +216,24 @@ private:
   bool above_lower_bounds(const std::vector<index_t>& x) const {
     for (std::size_t i = 0; i < options_.lower_bounds.size(); ++i)
       if (x[i] < options_.lower_bounds[i]) return false;
+    for (std::size_t i = 0; i < options_.upper_bounds.size(); ++i)
+      if (x[i] > options_.upper_bounds[i]) return false;
     return true;
   }
-  const std::vector<index_t>* lower_bounds() const {
-    return options_.lower_bounds.empty() ? nullptr : &options_.lower_bounds;
+  internal::Initial_bounds initial_bounds() const {
+    return {options_.lower_bounds.empty() ? nullptr : &options_.lower_bounds,
+            options_.upper_bounds.empty() ? nullptr : &options_.upper_bounds};
+  }
+  //! The incumbent as a leaf's starting point (`Enumeration_options::incumbent`).
+  template <typename Leaf>
+  void seed(Leaf& leaf, internal::Shared_search_state& shared) const {
+    if constexpr (std::is_same<Leaf, Best_leaf>::value) {
+      if (!options_.incumbent.empty()) {
+        leaf.x = options_.incumbent;
+        leaf.cost = costs_.total(options_.incumbent);
+        shared.offer_cost(leaf.cost);
+      }
+    }
   }
   internal::Search_clock::time_point deadline_from(internal::Search_clock::time_point t0) const {
     const double limit = std::min(options_.time_limit_s, 1e9);
@@ -230,7 +266,8 @@ private:
     shared.max_graphs = options_.max_graphs;
     shared.deadline = deadline_from(t0);
     set_shared(leaf, shared);
-    internal::Bounds_enumerator<Leaf, BnB> e(c_, costs, options_.rule, order_, shared, leaf, lower_bounds());
+    seed(leaf, shared);
+    internal::Bounds_enumerator<Leaf, BnB> e(c_, costs, options_.rule, order_, shared, leaf, initial_bounds());
     e.run();
     Enumeration_result r;
     r.graphs = e.graphs();
@@ -266,7 +303,7 @@ private:
       set_shared(probe, shared);
       for (int cut = 1;; ++cut) {
         tasks.clear();
-        internal::Bounds_enumerator<Leaf, false> g(c_, costs, options_.rule, order_, shared, probe, lower_bounds());
+        internal::Bounds_enumerator<Leaf, false> g(c_, costs, options_.rule, order_, shared, probe, initial_bounds());
         g.generate(cut, tasks);
         if (tasks.size() >= 32 * std::size_t(nt) || cut >= c_.size()) break;
       }
@@ -276,7 +313,8 @@ private:
     std::vector<std::uint64_t> graphs(nt, 0), nodes(nt, 0);
     auto work = [&](unsigned w) {
       set_shared(leaves[w], shared);
-      internal::Bounds_enumerator<Leaf, BnB> e(c_, costs, options_.rule, order_, shared, leaves[w], lower_bounds());
+      seed(leaves[w], shared);
+      internal::Bounds_enumerator<Leaf, BnB> e(c_, costs, options_.rule, order_, shared, leaves[w], initial_bounds());
       for (std::size_t k; (k = next.fetch_add(1)) < tasks.size();) {
         const std::int64_t cost = e.replay(tasks[k]);
         e.run(static_cast<int>(tasks[k].size()), cost);

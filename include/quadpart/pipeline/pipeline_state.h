@@ -29,6 +29,7 @@
 #include <quadpart/tracing/speed_policies.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,8 +42,20 @@ struct Reference_graph {
   std::size_t paths = 0, patches = 0;
 };
 
+struct Pipeline_state;
+
 //! What the cut-and-merge stages (4.3.2, 4.3.3) leave behind.
 struct Cut_and_merge_state {
+  //! The `pf` run that seeds the enumeration (Pf_seed_stage), also the fallback's and the
+  //! last stage's comparison; null when unseeded.
+  std::shared_ptr<Pipeline_state> pf_run;
+  Motorcycle_graph pf_seed_graph;             //!< pf's graph (the seed)
+  std::vector<index_t> pf_seeds;              //!< its paths' seeds at regular vertices (particles)
+  std::vector<char> pf_seed_vertices;         //!< per vertex: a track of the seed graph ends there
+  double pf_cost = 0.0;                       //!< G_W of pf's final graph
+  bool took_pf = false;                       //!< the final graph is pf's (Pf_guard_stage)
+  bool equals_pf = false;                     //!< the final graph has pf's edges
+  double chi = 0.0;                           //!< χ of the cut (Mesh_cut_stage)
   Feature_curve_particles feature_particles;  //!< 4.3.3 (Feature_curve_particle_stage)
   Particle_set particles;                     //!< EV and feature seeds (Mesh_cut_stage)
   Recursive_cut_result cut;                   //!< sub-meshes (Mesh_cut_stage)

@@ -55,6 +55,12 @@ struct Shared_search_state {
   }
 };
 
+//! Initial bounds of the coordinates (null: 0 and length(S_i)).
+struct Initial_bounds {
+  const std::vector<index_t>* lower = nullptr;
+  const std::vector<index_t>* upper = nullptr;
+};
+
 //! \tparam Leaf `bool operator()(const std::vector<index_t>& x, std::int64_t cost)`,
 //!   called per valid vector; false stops the search.
 //! \tparam BranchAndBound prune nodes whose cost lower bound exceeds `shared.best_cost`.
@@ -63,9 +69,9 @@ class Bounds_enumerator {
 public:
   Bounds_enumerator(const Separatrix_coordinates& c, const Track_costs* costs, Enumeration_rule rule,
                     const std::vector<index_t>& order, Shared_search_state& shared, Leaf& leaf,
-                    const std::vector<index_t>* initial_lower = nullptr)
+                    Initial_bounds initial = {})
       : c_(c), costs_(costs), rule_(rule), order_(order), shared_(shared), leaf_(leaf),
-        n_(static_cast<int>(order.size())), initial_lower_(initial_lower) {
+        n_(static_cast<int>(order.size())), initial_lower_(initial.lower), initial_upper_(initial.upper) {
     x_.assign(n_, 0);
     lb_.assign(n_, 0);
     ub_.resize(n_);
@@ -79,9 +85,12 @@ public:
   void reset() {
     trail_.clear();
     // Initial lower bounds other than 0 (cut-and-merge: a free particle entering a
-    // sub-mesh has already left its first vertex, thesis 4.3.2 PMG); a lower bound above
-    // length(S_i) leaves no valid vector.
-    for (int i = 0; i < n_; ++i) lb_[i] = initial_lower_ ? (*initial_lower_)[i] : 0, ub_[i] = c_.length(i), x_[i] = 0;
+    // sub-mesh has already left its first vertex, thesis 4.3.2 PMG) and upper bounds other
+    // than length(S_i) (tracks held, or kept inside a sub-mesh); inconsistent bounds leave
+    // no valid vector.
+    for (int i = 0; i < n_; ++i)
+      lb_[i] = initial_lower_ ? (*initial_lower_)[i] : 0,
+      ub_[i] = initial_upper_ ? std::min((*initial_upper_)[i], c_.length(i)) : c_.length(i), x_[i] = 0;
   }
 
   //! Full search from the root (or from the state left by `replay(path)` at depth path.size()).
@@ -287,6 +296,7 @@ private:
   Leaf& leaf_;
   int n_;
   const std::vector<index_t>* initial_lower_ = nullptr;
+  const std::vector<index_t>* initial_upper_ = nullptr;
   std::vector<index_t> x_, lb_, ub_;
   std::vector<int> position_;  // of each separatrix in order_
   std::vector<Entry> trail_;
