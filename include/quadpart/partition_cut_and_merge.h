@@ -7,9 +7,19 @@
 //!    quasi-complexity U, measured on the input mesh restricted to the sub-mesh's
 //!    vertices, is below χ (cut/cut_mesh_recursively.h, `Sub_mesh_complexity::restricted`).
 //! 3. Enumeration and merging (4.3.1, 4.3.2): PMG, then CMG until the whole mesh has a
-//!    valid motorcycle graph (cut/merge_motorcycle_graphs.h), selected by G_W (4.1).
+//!    valid motorcycle graph (cut/merge_motorcycle_graphs.h), selected by G_W (4.1); no
+//!    enumeration reaches 2^(χ+2) graphs.
 //! 4. Flat-boundary removal (4.3.4, "Flat boundary removal", as in 4.2.3; η):
 //!    optimisation/remove_flat_paths.h, G_W never rises, the layout stays valid.
+//!
+//! Seeded by pf (`enum_seed` = pf, the default; `none` is the thesis alone): before 1,
+//! the `pf` pipeline runs; the seeds of its paths at regular vertices join the particles
+//! (pipeline/cut_and_merge_stages.h, `Pf_seed_stage`); in 3, its graph, as tracks of the
+//! particles, is the start (or the settled CMG union when better) of a descent that
+//! re-enumerates each sub-mesh with its boundary held and pf's tracks as the incumbent,
+//! taking a step only when G_W falls; after 4, pf's final graph is taken when it is
+//! still better (`Pf_guard_stage`). So G_W(enum) ≤ G_W(pf), and a merge that does not
+//! settle needs no fallback.
 //!
 //! Whole-mesh enumeration (4.3.1) is the case where the whole mesh has U < χ: there is
 //! one sub-mesh, no cut and no free particle, and the merge is one enumeration of the

@@ -2,6 +2,7 @@
 // Motorcycle Graphs"; 4.3.3 feature-curve particles): sub-mesh base complexes on the
 // input mesh restricted to a vertex set, initial lower bounds in the enumerator,
 // PMG/CMG ending in a valid whole-mesh graph, the honest pf fallback, and the real meshes.
+#include <quadpart/cut/internal/whole_tracks.h>
 #include <quadpart/cut/merge_motorcycle_graphs.h>
 #include <quadpart/cut/sub_mesh_base_complex.h>
 #include <quadpart/enumeration/feature_curve_particles.h>
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,13 @@ void check_whole_graph(const Quad_mesh& m, const Particle_set& particles, const 
   for (const Motorcycle_path& w : r.graph.paths)
     for (index_t h : w.halfedges) ++uses[t.edge(h)];
   BOOST_TEST(*std::max_element(uses.begin(), uses.end()) <= 1);
+}
+
+// The particles of the merged graph (the seed's removed ones left out).
+Particle_set merged_particles(const Cut_and_merge_partition& r) {
+  Particle_set p = r.particles;
+  p.seeds = r.merge.seeds;
+  return p;
 }
 
 } // namespace
@@ -227,9 +236,9 @@ BOOST_AUTO_TEST_CASE(pmg_and_cmg_end_in_a_valid_graph_on_generated_meshes) {
       BOOST_TEST_REQUIRE(r.converged, nm.name << " chi " << chi << ": " << r.reason);
       BOOST_TEST(r.fallback.empty());
       BOOST_TEST(r.merge.converged());
-      BOOST_TEST(r.merge.free_particles == 0);
+      if (r.merge.cmg_settled) BOOST_TEST(r.merge.free_particles == 0);
       BOOST_TEST(r.layout.checks.all());
-      check_whole_graph(nm.mesh, make_particle_set(nm.mesh, r.feature_particles.seeds), r.merge);
+      check_whole_graph(nm.mesh, merged_particles(r), r.merge);
       // G_W never rises with the flat-boundary removal; the reported G_W is the graph's.
       BOOST_TEST(r.global_cost <= r.enumeration_cost + 1e-9);
       BOOST_TEST(r.global_cost == global_path_cost(r.graph, nm.mesh.topology, r.theta, o.cost),
@@ -261,6 +270,7 @@ BOOST_AUTO_TEST_CASE(whole_mesh_enumeration_when_nothing_is_cut) {
   Cut_and_merge_options o;
   o.cut.chi = 64;
   o.flat_path_removal = false;
+  o.seed.seed = Enumeration_seed::none;  // the thesis' particles, those of the whole-mesh enumerator
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
   BOOST_TEST_REQUIRE(r.converged);
   BOOST_TEST(r.sub_meshes.size() == 1u);
@@ -288,16 +298,20 @@ BOOST_AUTO_TEST_CASE(fallback_is_reported_honestly) {
     BOOST_TEST(r.layout.checks.all() == pf.layout.checks.all());
     BOOST_TEST(r.global_cost == global_path_cost(pf.graph, m.topology, pf.theta), boost::test_tools::tolerance(1e-12));
   }
-  // A CMG bound of one iteration on a mesh whose free particles need a second one.
+  // A CMG bound of one iteration on a mesh whose free particles need a second one
+  // (the thesis' enumeration: a seeded one goes on from the seed).
   Cut_and_merge_options o;
+  o.seed.seed = Enumeration_seed::none;
   o.cut.chi = 2;
   o.merge.max_iterations = 1;
   o.merge.enumeration.time_limit_s = 60;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
   if (!r.converged) {
+    // Unsettled within one sweep, or an enumeration at the bound 2^(chi+2) = 16 graphs.
     BOOST_TEST(r.fallback == "pf");
-    BOOST_TEST(r.reason.find("max_iterations") != std::string::npos, r.reason);
-    BOOST_TEST(r.merge.free_particles > 0);
+    const bool iterations = r.reason.find("max_iterations") != std::string::npos;
+    BOOST_TEST((iterations || r.reason.find("2^(chi+2)") != std::string::npos), r.reason);
+    if (iterations) BOOST_TEST(r.merge.free_particles > 0);
   } else {
     BOOST_TEST(r.merge.iterations == 1);
   }
@@ -359,7 +373,8 @@ BOOST_AUTO_TEST_CASE(real_meshes_enumerate_without_fallback) {
       BOOST_TEST_REQUIRE(r.converged, file << " chi " << chi << ": " << r.reason);
       BOOST_TEST(r.fallback.empty());
       BOOST_TEST(r.layout.checks.all(), file << " chi " << chi);
-      check_whole_graph(m, make_particle_set(m, r.feature_particles.seeds), r.merge);
+      BOOST_TEST(r.global_cost <= pf_cost + 1e-6, file << " chi " << chi);  // the search space holds pf's graph
+      check_whole_graph(m, merged_particles(r), r.merge);
       BOOST_TEST(r.junctions_after <= r.junctions_before);
       for (const Cut_and_merge_sub_mesh& s : r.sub_meshes)
         if (s.stop == Cut_stop::simple_enough) BOOST_TEST(s.quasi_complexity < chi);
@@ -372,6 +387,96 @@ BOOST_AUTO_TEST_CASE(real_meshes_enumerate_without_fallback) {
                               << r.t_cut_ms << " ms, t_enum " << r.t_enum_ms << " ms");
     }
   }
+}
+
+
+BOOST_AUTO_TEST_CASE(pf_graph_lies_in_the_search_space) {
+  // enum_seed = pf: pf's graph is a set of tracks of the enumeration's particles (its
+  // edges are exactly the union of those tracks, valid A1–A4 on the whole mesh without
+  // the particles pf's removal left without a track), and the result is never above it.
+  std::vector<Named_mesh> meshes = generated_meshes();
+  meshes.push_back({"fandisk_pmp", make_quad_mesh(quadpart_test::read_real_mesh("fandisk_pmp.off"))});
+  meshes.push_back({"drillhole", make_quad_mesh(quadpart_test::read_real_mesh("drillhole.off"))});
+  for (const Named_mesh& nm : meshes) {
+    const Quad_topology& t = nm.mesh.topology;
+    const Path_flipping_partition pf = partition_path_flipping(nm.mesh);
+    const double pf_cost = global_path_cost(pf.graph, t, pf.theta);
+    const Cut_and_merge_partition r = partition_cut_and_merge(nm.mesh);
+    BOOST_TEST_REQUIRE(r.converged, nm.name << ": " << r.reason);
+    BOOST_TEST(r.seeded);
+    BOOST_TEST(r.merge.seed_in_search_space, nm.name);
+    BOOST_TEST(r.global_cost <= pf_cost + 1e-6, nm.name);
+    BOOST_TEST(r.pf_cost == pf_cost, boost::test_tools::tolerance(1e-9));
+    // Independently: pf's paths as tracks of the particles give pf's edges.
+    const Base_complex whole = compute_sub_mesh_base_complex(nm.mesh, {}, 0, r.particles.seeds, r.particles.stop_vertex);
+    std::vector<index_t> length;
+    BOOST_TEST_REQUIRE(internal::whole_tracks_of_graph(t, r.particles, whole, pf.graph, length), nm.name);
+    const Motorcycle_graph g = internal::whole_tracks_graph(nm.mesh, r.particles, whole, length);
+    BOOST_TEST((g.edge_on_graph == pf.graph.edge_on_graph), nm.name);
+    BOOST_TEST(global_path_cost(g, t, pf.theta) == pf_cost, boost::test_tools::tolerance(1e-9));
+    // The thesis' enumeration stays available.
+    Cut_and_merge_options none;
+    none.seed.seed = Enumeration_seed::none;
+    const Cut_and_merge_partition n = partition_cut_and_merge(nm.mesh, none);
+    BOOST_TEST(!n.seeded);
+    BOOST_TEST(n.particles.seeds.size() <= r.particles.seeds.size());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(seeded_enumeration_is_never_above_pf_on_real_meshes) {
+  // Default limits, χ = 20: converged without fallback, G_W(enum) ≤ G_W(pf) + 1e-6, no
+  // enumeration cut short by the bound 2^(χ+2). (neptune: in the CLI runs of the note.)
+  std::size_t better = 0;
+  for (const auto& rm : quadpart_test::real_meshes()) {
+    if (rm.file == "neptune.obj") continue;
+    const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(rm.file));
+    const Cut_and_merge_partition r = partition_cut_and_merge(m);
+    BOOST_TEST_REQUIRE(r.converged, rm.file << ": " << r.reason);
+    BOOST_TEST(r.fallback.empty());
+    BOOST_TEST(r.layout.checks.all(), rm.file);
+    BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6, rm.file);
+    BOOST_TEST(r.merge.most_graphs < r.merge.graph_bound, rm.file);
+    if (r.global_cost < r.pf_cost - 1e-6) ++better;
+    BOOST_TEST(r.equals_pf == (r.graph.edge_on_graph == partition_path_flipping(m).graph.edge_on_graph), rm.file);
+    BOOST_TEST_MESSAGE(rm.file << ": G_W(enum) " << r.global_cost << ", G_W(pf) " << r.pf_cost << (r.equals_pf ? " (pf's graph)" : "")
+                               << ", CMG " << (r.merge.cmg_settled ? "settled" : r.merge.cmg_message) << ", descent steps "
+                               << r.merge.descent_moves << ", most graphs " << r.merge.most_graphs << ", t_enum " << r.t_enum_ms << " ms");
+  }
+  BOOST_TEST(better >= 5u);  // 7 of 13 at the time of writing
+}
+
+BOOST_AUTO_TEST_CASE(random_voxel_unions_stay_within_chi) {
+  // 50 seeded voxel unions (random boxes with holes, tunnels and removed faces, two
+  // Catmull–Clark steps; no creases), kept when they have 500–1,500 faces: χ = 12 here
+  // for time (the bound is 2^14 graphs per enumeration). No enumeration beyond the
+  // bound, no fallback, a valid layout, never above pf.
+  const double chi = 12;
+  double slowest = 0;
+  std::string slowest_name;
+  std::size_t meshes = 0, capped = 0;
+  for (std::uint32_t seed = 1; meshes < 50 && seed < 400; ++seed) {
+    const Polygon_soup soup = make_random_voxel_topology(seed, 4, 2, 3);
+    if (soup.polygons.size() < 500 || soup.polygons.size() > 1500) continue;
+    ++meshes;
+    const Quad_mesh m = make_quad_mesh(soup);
+    Cut_and_merge_options o;
+    o.cut.chi = chi;
+    const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
+    const std::string name = "voxel seed " + std::to_string(seed) + " (" + std::to_string(soup.polygons.size()) + " faces)";
+    BOOST_TEST(r.converged, name << ": " << r.reason);
+    BOOST_TEST(r.fallback.empty(), name);
+    BOOST_TEST(r.layout.checks.all(), name);
+    BOOST_TEST(r.merge.graph_bound == std::uint64_t(1) << 14);
+    BOOST_TEST(r.merge.most_graphs <= r.merge.graph_bound, name);
+    for (const Sub_mesh_enumeration& e : r.merge.enumerations) BOOST_TEST(e.graphs <= r.merge.graph_bound, name);
+    capped += r.merge.most_graphs == r.merge.graph_bound;
+    BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6, name);
+    const double t = r.t_cut_ms + r.t_enum_ms;
+    if (t > slowest) slowest = t, slowest_name = name;
+  }
+  BOOST_TEST(meshes == 50u);
+  BOOST_TEST_MESSAGE("random voxel unions: slowest cut + merge " << slowest << " ms (" << slowest_name << "), "
+                                                                  << capped << " with an enumeration stopped at the bound");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -74,6 +74,7 @@ std::vector<Design_row> transcription() {
       {"max_graphs", {{"enum", "1000000000"}}, "[1, 1000000000000000000]"},
       {"time_limit_s", {{"enum", "600"}}, "> 0"},
       {"threads", {{"enum", "1"}}, "[1, 1024]"},
+      {"enum_seed", {{"enum", "pf"}}, "pf, none"},
       {"nonflatness", {{"bimonotone", "0.2"}}, "[0, 2]"},
       {"feature_length", {{"bimonotone", "6"}}, "[0, 1000000000]"},
       {"feature_neighbours", {{"bimonotone", "2"}}, "[0, 1000000000]"},
@@ -215,8 +216,15 @@ BOOST_AUTO_TEST_CASE(a_key_reaches_every_stage_that_reads_it) {
   Cut_and_merge_pipeline<> c;
   c.set("eta", 0.7);
   BOOST_TEST(c.stage<Flat_path_removal_stage>().options.eta == 0.7);
-  BOOST_TEST(c.stage<4>().pipeline.stage<Flat_path_removal_stage>().options.eta == 0.7);
-  BOOST_TEST(c.stage<4>().pipeline.stage<Feature_curve_extraction_stage>().options.curves.angle == 23.0);
+  // The fallback (stage 6) and the pf seed (stage 1) get the same η; pf's own ρ until it is set.
+  BOOST_TEST(c.stage<6>().pipeline.stage<Flat_path_removal_stage>().options.eta == 0.7);
+  BOOST_TEST(c.stage<1>().pipeline.stage<Flat_path_removal_stage>().options.eta == 0.7);
+  BOOST_TEST(c.stage<6>().pipeline.stage<Feature_curve_extraction_stage>().options.curves.angle == 23.0);
+  BOOST_TEST(c.stage<1>().pipeline.stage<Feature_curve_extraction_stage>().options.curves.angle == 23.0);
+  c.set("feature_curve_angle", 30.0);
+  BOOST_TEST(c.stage<Feature_curve_particle_stage>().options.angle == 30.0);
+  BOOST_TEST(c.stage<1>().pipeline.stage<Feature_curve_extraction_stage>().options.curves.angle == 30.0);
+  BOOST_TEST(c.stage<6>().pipeline.stage<Feature_curve_extraction_stage>().options.curves.angle == 30.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -147,7 +147,10 @@ BOOST_AUTO_TEST_CASE(enum_same_as_before) {
     const std::uint64_t a = fingerprint(partition_cut_and_merge(m, o));
     BOOST_CHECK_MESSAGE(a == expected(enum_fingerprints(), name), "enum differs on " << name << ": 0x" << std::hex << a);
   };
+  // The thesis' enumeration (enum_seed = none) is unchanged; the pf-seeded default is
+  // tested in test/cut/test_cut_and_merge.cpp.
   Cut_and_merge_options o;
+  o.seed.seed = Enumeration_seed::none;
   for (auto& g : generated()) check(g.first, make_quad_mesh(g.second), o);
   for (const char* f : {"fandisk_pmp.off", "drillhole.off", "chair.obj", "lamp.obj"})
     check(f, make_quad_mesh(quadpart_test::read_real_mesh(f)), o);

@@ -33,10 +33,10 @@
 //! search space) and needs no rule for which particles are linked; it costs the
 //! enumeration of the whole sub-mesh with its free particles.
 //!
-//! Bounds (χ): free particles count towards U. An enumeration whose U (Σ log2 length(S_i)
-//! over the separatrices it enumerates, free ones included, measured with them) exceeds
-//! χ + 2 is not run, and no enumeration may reach more than 2^(χ+2) graphs
-//! (`Merge_options::chi`); either ends PMG/CMG unsettled. PMG/CMG also ends unsettled
+//! Bounds (χ): no enumeration may reach more than 2^(χ+2) graphs (`Merge_options::chi`);
+//! with a seed, free particles also count towards U: an enumeration whose U (Σ log2
+//! length(S_i) over the separatrices it enumerates, free ones included, measured with
+//! them) exceeds χ + 2 is not run. Either ends PMG/CMG unsettled. PMG/CMG also ends unsettled
 //! when a sub-mesh is offered a set of free particles it had before (a cycle: the sweeps
 //! would repeat) or after `max_iterations` sweeps. The thesis notes that CMG "may not
 //! always converge" and proposes no rule.
@@ -212,6 +212,16 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
     Motorcycle_graph_enumerator e(m, bc, theta, eo);
     const Separatrix_coordinates& c = e.coordinates();
     rec.quasi_complexity = internal::enumerated_complexity(c, eo.lower_bounds, {});
+    // Free particles count towards U: seeded, an enumeration above χ + 2 is left to the
+    // descent, which holds tracks until U ≤ χ (the graph bound limits leaves, not the
+    // nodes of a search that prunes them all).
+    if (seed && rec.quasi_complexity > o.chi + 2) {
+      res.enumerations.push_back(rec);
+      cmg_unsettled(Merge_status::max_graphs, "U = " + std::to_string(rec.quasi_complexity) +
+                                                  " > chi + 2 with the free particles in sub-mesh " + std::to_string(k) +
+                                                  " (iteration " + std::to_string(iteration) + ")");
+      return 0;
+    }
     const Enumeration_result r = e.optimum();
     record(rec, r, start);
     res.enumerations.push_back(rec);

@@ -55,7 +55,8 @@ struct Particle_set {
 
 //! The particle set of `m` with the extra (feature-curve) seeds `feature_seeds`.
 //! \throws Invalid_parameter for a feature seed that is not an interior halfedge
-//!         leaving a regular interior vertex, or a repeated one
+//!         leaving a regular vertex (interior, or on the boundary as pf's seeds of layout
+//!         completion may be), or a repeated one
 inline Particle_set make_particle_set(const Quad_mesh& m, const std::vector<index_t>& feature_seeds = {}) {
   const Quad_topology& t = m.topology;
   Particle_set p;
@@ -71,10 +72,9 @@ inline Particle_set make_particle_set(const Quad_mesh& m, const std::vector<inde
     } while (o != o0);
   }
   for (index_t h : feature_seeds) {
-    if (h < 0 || h >= t.num_halfedges() || t.is_boundary_edge(t.edge(h)) || t.is_extraordinary(t.origin(h)) ||
-        t.is_boundary_vertex(t.origin(h)))
+    if (h < 0 || h >= t.num_halfedges() || t.is_boundary_edge(t.edge(h)) || t.is_extraordinary(t.origin(h)))
       throw Invalid_parameter("feature-curve particle: halfedge " + std::to_string(h) +
-                              " does not leave a regular interior vertex along an interior edge");
+                              " does not leave a regular vertex along an interior edge");
     if (std::find(p.seeds.begin(), p.seeds.end(), h) != p.seeds.end())
       throw Invalid_parameter("feature-curve particle: halfedge " + std::to_string(h) + " given twice");
     p.seeds.push_back(h);

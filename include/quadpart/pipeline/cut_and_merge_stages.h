@@ -127,7 +127,7 @@ struct Pf_seed_stage {
       if (w.halfedges.empty() && w.mid_edge_halfedge == null_index) continue;
       c.pf_seed_vertices[w.vertices.back()] = 1;
       const index_t h = w.halfedges.empty() ? w.mid_edge_halfedge : w.halfedges.front(), v = t.origin(h);
-      if (!t.is_extraordinary(v) && !t.is_boundary_vertex(v) && !t.is_boundary_edge(t.edge(h))) c.pf_seeds.push_back(h);
+      if (!t.is_extraordinary(v) && !t.is_boundary_edge(t.edge(h))) c.pf_seeds.push_back(h);
     }
     // Every seed vertex stops the separatrices that reach it (cut/sub_mesh_base_complex.h),
     // while pf's fixed paths (feature curves), which may cross, and its paths over the
