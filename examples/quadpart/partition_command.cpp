@@ -15,6 +15,7 @@
 #include <quadpart/io/read_feature_edges.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_deviation_ply.h>
+#include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_patch_layout.h>
 #include <quadpart/io/write_step.h>
@@ -31,7 +32,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -208,6 +208,7 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   Patch_surfaces fitted;
   Deviation_report deviation;
   Patch_continuity continuity;
+  Patch_brep brep;
   std::string method;
   if (fit && r.layout.checks.all()) {
     method = setup.get("fit").text;
@@ -217,36 +218,21 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     fitted = fit_bspline_patches(m, r.layout, fo);
     line.show("quadpart: measuring the deviation ...");
     deviation = compute_deviation(m, fitted.grids, fitted.surfaces);
-    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces);
+    continuity = measure_patch_continuity(m, r.layout, fitted.grids, fitted.surfaces,
+                                          Continuity_features{&theta, setup.tool.coverage.angle});
+    brep = make_patch_brep(m, r.layout, fitted);
   }
   auto t3 = Clock::now();
 
   const Patch_layout& L = r.layout;
-  const double feature_angle = setup.tool.coverage.angle;
-  std::size_t feature_total = 0, feature_on_boundary = 0;
-  for (index_t e = 0; e < m.topology.num_edges(); ++e)
-    if (theta[e] > feature_angle) {
-      ++feature_total;
-      feature_on_boundary += L.edge_is_patch_boundary[e] ? 1 : 0;
-    }
 
   ordered_json report;
   report["schema_version"] = 1;
   report["input"] = input_json(input);
   report["pipeline"] = pipeline;
   report["parameters"] = parameters_json(setup);
-  report["patches"] = L.num_patches();
-  report["t_junctions"] = L.t_junctions;
-  report["paths"] = r.graph.num_paths();
-  report["global_cost"] = r.global_cost;
-  report["feature_edges"] = {{"angle_deg", feature_angle}, {"total", feature_total}, {"on_boundary", feature_on_boundary}};
-  report["valid"] = L.checks.all();
-  report["checks"] = {{"structured_disks", L.checks.structured_disks},
-                      {"no_interior_extraordinary_vertex", L.checks.no_interior_extraordinary_vertex},
-                      {"no_dangling_track", L.checks.no_dangling_track}};
-  report["annuli_split"] = L.annuli_split;
-  report["completion"] = completion_json(L.completion);
-  report["boundary_t_junctions"] = L.boundary_t_junctions;
+  const auto [feature_total, feature_on_boundary] =
+      add_layout_report(report, L, L, r.graph.num_paths(), r.global_cost, theta, setup.tool.coverage.angle);
   // read: parsing the file; mesh (added): refinement and validation into the index mesh.
   report["timings_ms"] = {{"read", in.read_ms},
                           {"mesh", ms_between(t0, t1) - in.read_ms},
@@ -259,14 +245,14 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     // fit.rms / fit.max: the union of both directions (doc/command_line.md).
     ordered_json f = {{"method", method}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, deviation);
-    f["continuity"] = {{"shared_edges", continuity.shared_edges},
-                       {"g0_gap", {{"rms", continuity.g0.rms}, {"max", continuity.g0.max}}},
-                       {"g1_angle_deg", {{"rms", continuity.g1_deg.rms}, {"max", continuity.g1_deg.max}}},
-                       {"whole_sides", {{"edges", continuity.whole_side_edges},
-                                        {"g0_gap", {{"rms", continuity.whole_side_g0.rms},
-                                                    {"max", continuity.whole_side_g0.max}}},
-                                        {"g1_angle_deg", {{"rms", continuity.whole_side_g1_deg.rms},
-                                                          {"max", continuity.whole_side_g1_deg.max}}}}}};
+    f["continuity"] = continuity_json(continuity, true);
+    // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
+    f["brep"] = {{"vertices", brep.vertices.size()},
+                 {"edges", brep.edges.size()},
+                 {"faces", brep.faces.size()},
+                 {"closed_shells", brep.num_closed_shells()},
+                 {"open_shells", brep.shells.size() - brep.num_closed_shells()},
+                 {"boundary_edges", brep.num_boundary_edges()}};
     report["fit"] = f;
   }
   report["stages"] = r.stages;
@@ -274,21 +260,13 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
   if (!r.reference.is_null()) report["reference"] = r.reference;
 
   make_directory(dir);
-  // The largest output is written on a thread of its own, side by side with the others
-  // (at 10^6 faces writing is a quarter of the run); each file's bytes do not depend on it.
-  auto ply = std::async(std::launch::async, [&] {
-    write_patches_ply(dir + "/patches.ply", m, L.face_patch, ascii ? Ply_format::ascii : Ply_format::binary_little_endian);
-  });
   write_refinement(dir, in);
-  write_patch_ids(dir + "/patch_id.txt", L.face_patch);
-  write_layout_obj(dir + "/layout.obj", m, L.edge_is_patch_boundary);
-  write_layout_json(dir + "/layout.json", L);
+  write_layout_files(dir, m, L, ascii);
   if (fit && !fitted.surfaces.empty()) {
-    write_iges(dir + "/surfaces.igs", fitted.surfaces);
-    write_step(dir + "/surfaces.step", fitted.surfaces);
+    write_iges(dir + "/surfaces.igs", brep);
+    write_step(dir + "/surfaces.step", brep);
     write_deviation_ply(dir + "/deviation.ply", m, deviation);
   }
-  ply.get();  // its exception, if any, before the report
   write_json(dir + "/report.json", report);
 
   line.clear();

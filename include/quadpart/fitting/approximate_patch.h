@@ -19,11 +19,13 @@
 #define QUADPART_FITTING_APPROXIMATE_PATCH_H
 
 #include <quadpart/exceptions.h>
+#include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/internal/banded_solve.h>
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/point_grid.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -54,6 +56,11 @@ struct Approximation_options {
   //! i.e. the boundary row of the clamped control grid. Requires `Knot_form::clamped`;
   //! where two fixed sides meet their corner control points must agree.
   std::array<std::optional<std::vector<Vec3>>, 4> fixed_boundary;
+  //! Optional general clamped knot vectors (fitting/bspline_curve.h) on [0, U] and
+  //! [0, V]; they set the control grid size (knots − 4) and need `Knot_form::clamped`.
+  //! Data point (i, j) then sits at (i U / m, j V / n). Empty: the integer knots of the
+  //! knot form.
+  std::vector<double> knots_u, knots_v;
 };
 
 //! Control points along a side with `data_points` data points: max(minimum, round(ratio · data_points)).
@@ -80,6 +87,14 @@ inline std::vector<Cubic_basis> data_basis(int m, int c, Knot_form form) {
   return out;
 }
 
+//! Basis functions of a general clamped cubic at u_i = i U / m, i = 0 … m, U its domain end.
+inline std::vector<Cubic_basis> data_basis(int m, const std::vector<double>& knots) {
+  const double U = knots[knots.size() - 4];
+  std::vector<Cubic_basis> out(m + 1);
+  for (int i = 0; i <= m; ++i) out[i] = clamped_cubic_basis(knots, i == m ? U : i * U / m);
+  return out;
+}
+
 //! AᵀA + λ LᵀL (half-bandwidth 3).
 inline Band_matrix normal_matrix(const std::vector<Cubic_basis>& basis, int c, double lambda) {
   Band_matrix g(c, 3);
@@ -100,6 +115,13 @@ inline Band_matrix normal_matrix(const std::vector<Cubic_basis>& basis, int c, d
 //! side's count depends on its edge count only, so two patches that share a whole side
 //! choose the same count along it (what sharing its control points needs).
 inline std::pair<int, int> control_grid_size(int m, int n, const Approximation_options& options) {
+  if (!options.knots_u.empty() || !options.knots_v.empty()) {
+    auto count = [&](const std::vector<double>& k, int data_points) {
+      return k.empty() ? control_points_for(data_points, options.control_ratio, options.min_control_points)
+                       : static_cast<int>(k.size()) - 4;
+    };
+    return {count(options.knots_u, m + 1), count(options.knots_v, n + 1)};
+  }
   const int cu = options.control_points_u > 0 ? options.control_points_u
                                               : control_points_for(m + 1, options.control_ratio, options.min_control_points);
   const int cv = options.control_points_v > 0 ? options.control_points_v
@@ -112,6 +134,79 @@ inline std::pair<int, int> control_grid_size(int m, int n, const Approximation_o
 inline double smoothing_weight(double smoothing, int data_points, int c) {
   double w = std::max(smoothing, data_points < c ? 1e-8 : 0.0);
   return w * data_points / c;
+}
+
+//! Least squares with all four boundary rows of the control grid `D` fixed (general
+//! knots `ku`, `kv`, bases `bu`, `bv` at the data parameters): the interior starts as the
+//! discrete Coons net of the boundary rows (bilinear blend at the Greville abscissae),
+//! then the correction X (zero on the boundary) minimising ‖A X Bᵀ − (P − A D Bᵀ)‖² is
+//! added, solved as (A_fᵀA_f + μ) X (B_fᵀB_f + μ) = A_fᵀ (P − A D Bᵀ) B_f on the free
+//! block with a ridge μ = 0.01 · data / controls (and the second-difference term when
+//! `smoothing` > 0). Control points that the data reach weakly or not at all (thin
+//! patches, short spans between the knots of the two opposite sides) stay near the Coons
+//! net instead of taking the amplified values of a nearly singular system (with μ =
+//! 1e-8 the pf fit of gargoyle_quadriflow deviated 4 times more in RMS).
+inline std::vector<Vec3> coons_and_correction(const Point_grid& data, const std::vector<double>& ku,
+                                              const std::vector<double>& kv, const std::vector<Cubic_basis>& bu,
+                                              const std::vector<Cubic_basis>& bv, std::vector<Vec3> D, double smoothing) {
+  const int m = data.m, n = data.n, cu = static_cast<int>(ku.size()) - 4, cv = static_cast<int>(kv.size()) - 4;
+  auto at = [&](int k, int l) -> Vec3& { return D[static_cast<std::size_t>(l) * cu + k]; };
+  auto greville = [](const std::vector<double>& t, int k) {
+    const double U = t[t.size() - 4];
+    return (t[k + 1] + t[k + 2] + t[k + 3]) / (3 * U);
+  };
+  const Vec3 c00 = at(0, 0), c10 = at(cu - 1, 0), c01 = at(0, cv - 1), c11 = at(cu - 1, cv - 1);
+  for (int l = 1; l + 1 < cv; ++l) {
+    const double t = greville(kv, l);
+    for (int k = 1; k + 1 < cu; ++k) {
+      const double s = greville(ku, k);
+      at(k, l) = (1 - t) * at(k, 0) + t * at(k, cv - 1) + (1 - s) * at(0, l) + s * at(cu - 1, l) -
+                 ((1 - s) * (1 - t) * c00 + s * (1 - t) * c10 + (1 - s) * t * c01 + s * t * c11);
+    }
+  }
+  if (cu <= 2 || cv <= 2) return D;
+  // Residual of the Coons net at the data points, then R = Aᵀ residual B on the free block.
+  std::vector<Vec3> T(static_cast<std::size_t>(m + 1) * cv), res(static_cast<std::size_t>(m + 1) * (n + 1));
+  for (int l = 0; l < cv; ++l)
+    for (int i = 0; i <= m; ++i) {
+      Vec3 x;
+      for (int a = 0; a < 4; ++a) x += bu[i].N[0][a] * at(bu[i].first + a, l);
+      T[static_cast<std::size_t>(l) * (m + 1) + i] = x;
+    }
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= m; ++i) {
+      Vec3 x;
+      for (int b = 0; b < 4; ++b) x += bv[j].N[0][b] * T[static_cast<std::size_t>(bv[j].first + b) * (m + 1) + i];
+      res[static_cast<std::size_t>(j) * (m + 1) + i] = data(i, j) - x;
+    }
+  const int fu = cu - 2, fv = cv - 2;
+  std::vector<Vec3> W(static_cast<std::size_t>(m + 1) * fv), X(static_cast<std::size_t>(fu) * fv);
+  for (int j = 0; j <= n; ++j)
+    for (int b = 0; b < 4; ++b) {
+      const int l = bv[j].first + b - 1;
+      if (l < 0 || l >= fv) continue;
+      for (int i = 0; i <= m; ++i)
+        W[static_cast<std::size_t>(l) * (m + 1) + i] += bv[j].N[0][b] * res[static_cast<std::size_t>(j) * (m + 1) + i];
+    }
+  for (int l = 0; l < fv; ++l)
+    for (int i = 0; i <= m; ++i)
+      for (int a = 0; a < 4; ++a) {
+        const int k = bu[i].first + a - 1;
+        if (k < 0 || k >= fu) continue;
+        X[static_cast<std::size_t>(l) * fu + k] += bu[i].N[0][a] * W[static_cast<std::size_t>(l) * (m + 1) + i];
+      }
+  auto free_normal = [&](const std::vector<Cubic_basis>& b, int c, int data_points) {
+    const double lambda = smoothing > 0 ? smoothing_weight(smoothing, data_points, c) : 0.0;
+    Band_matrix g = normal_matrix(b, c, lambda).block(1, static_cast<std::size_t>(c) - 2);
+    const double mu = 1e-2 * data_points / c;
+    for (std::size_t i = 0; i < g.size(); ++i) g.at(i, i) += mu;
+    return g;
+  };
+  Band_cholesky(free_normal(bu, cu, m + 1)).solve(X.data(), fv, 1, fu);
+  Band_cholesky(free_normal(bv, cv, n + 1)).solve(X.data(), fu, fu, 1);
+  for (int l = 0; l < fv; ++l)
+    for (int k = 0; k < fu; ++k) at(k + 1, l + 1) += X[static_cast<std::size_t>(l) * fu + k];
+  return D;
 }
 
 //! Least-squares clamped cubic curve with c control points through the end points of
@@ -171,9 +266,31 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
                               std::to_string(fixed[s]->size()) + " control points, the grid needs " + std::to_string(want));
   }
 
-  const std::vector<internal::Cubic_basis> bu = internal::data_basis(m, cu, options.knot_form);
-  const std::vector<internal::Cubic_basis> bv = internal::data_basis(n, cv, options.knot_form);
-  auto lambda = [&](int data_points, int c) { return internal::smoothing_weight(options.smoothing, data_points, c); };
+  const bool general = !options.knots_u.empty() || !options.knots_v.empty();
+  std::vector<double> ku = options.knots_u, kv = options.knots_v;
+  if (general) {
+    if (options.knot_form != Knot_form::clamped)
+      throw Invalid_parameter("approximate_patch: explicit knot vectors need Knot_form::clamped");
+    auto fill = [](std::vector<double>& k, int c) {
+      if (!k.empty()) return;
+      k.resize(static_cast<std::size_t>(c) + 4);
+      for (int r = 0; r < c + 4; ++r) k[r] = internal::cubic_knot(Knot_form::clamped, c, r);
+    };
+    fill(ku, cu);
+    fill(kv, cv);
+    internal::require_clamped_knots(ku, cu, "approximate_patch (u knots)");
+    internal::require_clamped_knots(kv, cv, "approximate_patch (v knots)");
+  }
+  const std::vector<internal::Cubic_basis> bu = general ? internal::data_basis(m, ku) : internal::data_basis(m, cu, options.knot_form);
+  const std::vector<internal::Cubic_basis> bv = general ? internal::data_basis(n, kv) : internal::data_basis(n, cv, options.knot_form);
+  // General knots may leave a span without data: a least smoothing keeps the system definite.
+  auto lambda = [&](int data_points, int c) {
+    const double w = internal::smoothing_weight(options.smoothing, data_points, c);
+    return general ? std::max(w, 1e-8 * data_points / c) : w;
+  };
+  auto surface = [&](std::vector<Vec3>&& D) {
+    return general ? Bspline_surface(ku, kv, std::move(D)) : Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  };
   const internal::Band_matrix gu = internal::normal_matrix(bu, cu, lambda(m + 1, cu));
   const internal::Band_matrix gv = internal::normal_matrix(bv, cv, lambda(n + 1, cv));
 
@@ -218,6 +335,8 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
       if (fixed[2]) put(k, 0, (*fixed[2])[k]);
       if (fixed[3]) put(k, cv - 1, (*fixed[3])[k]);
     }
+    if (general && fixed[0] && fixed[1] && fixed[2] && fixed[3])
+      return surface(internal::coons_and_correction(data, ku, kv, bu, bv, std::move(D), options.smoothing));
     // R -= Gu D0 Gv on the free block.
     std::vector<Vec3> W(D.size());
     for (int k = 0; k < cu; ++k)
@@ -233,7 +352,7 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
         at(R, k, l) -= s;
       }
   }
-  if (u1 <= u0 || v1 <= v0) return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  if (u1 <= u0 || v1 <= v0) return surface(std::move(D));
 
   // Solve Gu_ff X Gv_ff = R_ff: along u for every column, then along v for every row.
   const std::size_t fu = u1 - u0, fv = v1 - v0;
@@ -244,7 +363,7 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
   internal::Band_cholesky(gv.block(v0, fv)).solve(X.data(), fu, fu, 1);
   for (std::size_t l = 0; l < fv; ++l)
     for (std::size_t k = 0; k < fu; ++k) at(D, static_cast<int>(k) + u0, static_cast<int>(l) + v0) = X[l * fu + k];
-  return Bspline_surface(cu, cv, std::move(D), options.knot_form);
+  return surface(std::move(D));
 }
 
 } // namespace quadpart

@@ -2,7 +2,7 @@
 //! Fitting stages (concept `PipelineStage`): the last stage of every pipeline that wants
 //! CAD surfaces.
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
-//!   `control_ratio`), the deviation both ways and G0/G1 across patch boundaries;
+//!   `control_ratio`, `fit_boundaries`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
 //!   partition (3.7; key `control_ratio`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
@@ -38,11 +38,19 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
         {{"fit", "", "-", 0, 0, "B-spline fitting method"},
          &Fit_options::method,
          {{"interpolate", Fit_method::interpolate}, {"approximate", Fit_method::approximate}}},
-        {internal::control_ratio_info(), &Fit_options::approximation, &Approximation_options::control_ratio}};
+        {internal::control_ratio_info(), &Fit_options::approximation, &Approximation_options::control_ratio},
+        {{"fit_boundaries", "", "-", 0, 0,
+          "shared: each boundary line fitted once and split at the patch corners on it, surfaces fitted with "
+          "their boundary curves fixed (neighbours meet exactly, T-junction sides included); independent: each "
+          "patch on its own"},
+         &Fit_options::boundaries,
+         {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}}};
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.has_graph && s.failure.empty(); }
+  bool applies(const Pipeline_state& s) const {
+    return s.has_graph && s.layout.kind == Layout_kind::quad_patches && s.failure.empty();
+  }
   void run(Pipeline_state& s, Stage_record& record) const {
     if (!s.layout.checks.all()) {
       s.failure = "the layout is not valid: no surface fitted";
@@ -61,7 +69,7 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
 };
 
 //! Trimmed least-squares surfaces of the bi-monotone partitions (3.7). Reads:
-//! bimonotone.layout. Writes: fitting.partitions; listed as "fitting".
+//! layout (bi-monotone partitions). Writes: fitting.partitions; listed as "fitting".
 struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bimonotone_fit_options> {
   static constexpr const char* name = "fitting";
   Bimonotone_fit_options options;
@@ -76,13 +84,15 @@ struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bim
     return b;
   }
   void check() const {}
-  bool applies(const Pipeline_state& s) const { return s.bimonotone.has_layout && s.failure.empty(); }
+  bool applies(const Pipeline_state& s) const {
+    return s.layout.kind == Layout_kind::bimonotone_partitions && s.failure.empty();
+  }
   void run(Pipeline_state& s, Stage_record& record) const {
-    if (!s.bimonotone.layout.checks.all()) {
+    if (!s.layout.checks.all()) {
       s.failure = "the layout is not valid: no surface fitted";
       return;
     }
-    s.fitting.partitions = fit_bimonotone_partitions(*s.mesh, s.bimonotone.layout, options);
+    s.fitting.partitions = fit_bimonotone_partitions(*s.mesh, s.layout, options);
     s.fitting.fitted = true;
     record.name = name;
     record.patches = s.fitting.partitions.surfaces.size();
