@@ -1,14 +1,20 @@
 // Geodesic distances (Dijkstra against Floyd-Warshall) and terminal selection
 // (thesis 4.3.2, "Selection of Terminals"; ERRATA: group centre).
 #include <quadpart/cut/geodesic_distances.h>
+#include <quadpart/cut/cut_mesh.h>
 #include <quadpart/cut/select_terminals.h>
+#include <quadpart/cut/sub_mesh.h>
 #include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_mesh.h>
 
+#include "common/mesh_types.h"
+
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace quadpart;
@@ -45,6 +51,46 @@ std::vector<Quad_mesh> small_meshes() {
   out.push_back(make_quad_mesh(make_l_shape(1)));
   out.push_back(make_quad_mesh(make_voxel_cross(0)));
   out.push_back(make_quad_mesh(make_two_boxes(1)));  // two components: unreachable vertices
+  return out;
+}
+
+// The terminals of thesis 4.3.2 as the plain definition: one full Dijkstra
+// (compute_geodesic_distances) from every extraordinary vertex, d(a, b) from the run of the
+// smaller vertex, the farthest pair first in (i, j) order, groups by the nearer of p1, p2
+// (ties to p1), centres by the least sum (ties to the smaller vertex).
+Cut_terminals terminals_by_full_runs(const Quad_mesh& m) {
+  const Quad_topology& t = m.topology;
+  std::vector<index_t> ev;
+  for (index_t v = 0; v < t.num_vertices(); ++v)
+    if (t.is_extraordinary(v)) ev.push_back(v);
+  Cut_terminals out;
+  const std::size_t k = ev.size();
+  if (k < 2) return out;
+  double unit = 1;
+  const std::vector<double> length = internal::edge_lengths_in_safe_unit(m, unit);
+  std::vector<std::vector<double>> d(k, std::vector<double>(k, 0.0));
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::vector<double> di = compute_geodesic_distances(m, length, {ev[i]});
+    for (std::size_t j = i + 1; j < k; ++j) d[i][j] = d[j][i] = di[ev[j]];
+  }
+  std::size_t a = 0, b = 1;
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i + 1; j < k; ++j)
+      if (d[i][j] > d[a][b]) a = i, b = j;
+  out.p1 = ev[a], out.p2 = ev[b], out.farthest_distance = d[a][b] / unit;
+  std::vector<std::size_t> g[2];
+  for (std::size_t i = 0; i < k; ++i) g[i == b || (i != a && d[i][b] < d[i][a])].push_back(i);
+  index_t c[2] = {null_index, null_index};
+  for (int s = 0; s < 2; ++s) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i : g[s]) {
+      double sum = 0;
+      for (std::size_t j : g[s]) sum += d[i][j];
+      if (sum < best) best = sum, c[s] = ev[i];
+      (s == 0 ? out.source_group : out.sink_group).push_back(ev[i]);
+    }
+  }
+  out.source = c[0], out.sink = c[1];
   return out;
 }
 
@@ -150,6 +196,41 @@ BOOST_AUTO_TEST_CASE(symmetric_cross_balances_groups) {
     const double best = sum(centre);
     for (index_t v : *g) BOOST_TEST(sum(v) >= best - 1e-9);
   }
+}
+
+// select_terminals' runs (each stopped once the later vertices are settled, on a renumbered
+// adjacency with a radix heap) give exactly the terminals of the full runs: on the real
+// meshes but neptune and on the sub-meshes of their first cut, whose cut boundaries add
+// extraordinary vertices (about 2 s in all).
+BOOST_AUTO_TEST_CASE(terminals_equal_those_of_full_dijkstra_runs) {
+  auto same = [](const Quad_mesh& m, const std::string& what) {
+    const Cut_terminals fast = select_terminals(m), full = terminals_by_full_runs(m);
+    BOOST_TEST_CONTEXT(what) {
+      BOOST_TEST(fast.source == full.source);
+      BOOST_TEST(fast.sink == full.sink);
+      BOOST_TEST(fast.p1 == full.p1);
+      BOOST_TEST(fast.p2 == full.p2);
+      BOOST_TEST(fast.farthest_distance == full.farthest_distance);  // bit for bit
+      BOOST_TEST(fast.source_group == full.source_group);
+      BOOST_TEST(fast.sink_group == full.sink_group);
+    }
+    return fast;
+  };
+  std::size_t checked = 0;
+  for (const quadpart_test::Real_mesh& rm : quadpart_test::real_meshes()) {
+    if (rm.file == "neptune.obj") continue;
+    const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(rm.file));
+    const Cut_terminals terms = same(m, rm.file);
+    if (!terms.found()) continue;
+    ++checked;
+    const Mesh_cut cut = cut_mesh(m, terms);
+    for (Cut_label side : {Cut_label::source, Cut_label::sink}) {
+      std::vector<char> selected(m.topology.num_faces());
+      for (index_t f = 0; f < m.topology.num_faces(); ++f) selected[f] = cut.face_label[f] == side;
+      for (const Sub_mesh& part : extract_sub_meshes(m, selected)) same(part.mesh, rm.file + " (a side of its cut)"), ++checked;
+    }
+  }
+  BOOST_TEST(checked >= 30u);
 }
 
 BOOST_AUTO_TEST_CASE(fewer_than_two_extraordinary_vertices) {
