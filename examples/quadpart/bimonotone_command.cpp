@@ -11,6 +11,7 @@
 
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/partition_brep.h>
 #include <quadpart/io/read_polygon_soup.h>
 #include <quadpart/io/write_deviation_ply.h>
 #include <quadpart/io/write_iges.h>
@@ -52,9 +53,13 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
 
   Partition_surfaces fitted;
   Patch_continuity continuity;
+  Partition_brep brep;
+  const Bimonotone_fit_options& fit_options = setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options;
+  const bool as_brep = fit_options.cad == Partition_cad::brep;
   if (fit && L.checks.all()) {
-    fitted = fit_bimonotone_partitions(m, L, setup.bimonotone_fitting.stage<Bimonotone_fitting_stage>().options);
+    fitted = fit_bimonotone_partitions(m, L, fit_options);
     continuity = measure_partition_continuity(m, L, fitted.surfaces, Continuity_features{&r.theta, setup.tool.coverage.angle});
+    if (as_brep && !fitted.surfaces.empty()) brep = make_partition_brep(m, L, fitted);
   }
   auto t3 = Clock::now();
 
@@ -89,6 +94,19 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
     ordered_json f = {{"method", "approximate"}, {"trimmed", true}, {"surfaces", fitted.surfaces.size()}};
     add_deviation_json(f, fitted.deviation);
     f["continuity"] = continuity_json(continuity, false);  // added 2026-12-19
+    if (as_brep && !fitted.surfaces.empty()) {  // added 2026-12-20 (cad=brep)
+      const double d = brep.diagonal > 0 ? brep.diagonal : 1;
+      f["brep"] = {{"vertices", brep.vertices.size()},
+                   {"edges", brep.edges.size()},
+                   {"faces", brep.faces.size()},
+                   {"closed_shells", brep.num_closed_shells()},
+                   {"open_shells", brep.shells.size() - brep.num_closed_shells()},
+                   {"boundary_edges", brep.num_boundary_edges()},
+                   {"max_edge_gap", brep.max_edge_gap()},
+                   {"max_edge_gap_relative", brep.max_edge_gap() / d},
+                   {"max_vertex_gap", brep.max_vertex_gap()},
+                   {"max_vertex_gap_relative", brep.max_vertex_gap() / d}};
+    }
     report["fit"] = f;
   }
   ordered_json stages = ordered_json::array();
@@ -107,8 +125,13 @@ int run_bimonotone_command(const std::string& path, Partition_setup& setup, cons
   write_refinement(dir, in);
   write_layout_files(dir, m, L, ascii);
   if (fit && !fitted.surfaces.empty()) {
-    write_iges(dir + "/surfaces.igs", fitted.surfaces, fitted.trims);
-    write_step(dir + "/surfaces.step", fitted.surfaces, fitted.trims);
+    if (as_brep) {
+      write_iges(dir + "/surfaces.igs", brep);
+      write_step(dir + "/surfaces.step", brep);
+    } else {
+      write_iges(dir + "/surfaces.igs", fitted.surfaces, fitted.trims);
+      write_step(dir + "/surfaces.step", fitted.surfaces, fitted.trims);
+    }
     write_deviation_ply(dir + "/deviation.ply", m, fitted.deviation);
   }
   write_json(dir + "/report.json", report);

@@ -86,6 +86,7 @@ std::vector<Design_row> transcription() {
       // deviation: the trimmed fit of bi-monotone partitions has no shared boundary lines
       // yet (issue "Watertight CAD", item 3), so only the quad layouts' fitting binds it
       {"fit_boundaries", {{"fit", "shared"}}, ""},
+      {"cad", {{"fit_bimonotone", "brep"}}, ""},
   };
 }
 

@@ -64,6 +64,14 @@ enum class Trim_construction {
   surface_intersection
 };
 
+//! What the CAD files (surfaces.step, surfaces.igs) hold for the fitted partitions.
+enum class Partition_cad {
+  //! One B-rep per component: shared vertices and edges with a pcurve on each face (io/partition_brep.h).
+  brep,
+  //! Each partition's trimmed surface on its own (one face or trimmed surface per partition).
+  surfaces
+};
+
 struct Bimonotone_fit_options {
   //! Least squares only (thesis 3.7): `Fit_method::interpolate` is an `Invalid_parameter`.
   Fit_method method = Fit_method::approximate;
@@ -85,6 +93,8 @@ struct Bimonotone_fit_options {
   //! Deviation samples per grid edge (≥ 2: grid points, edge midpoints, face centres).
   int subdivision = 2;
   Quad_split split = Quad_split::both_diagonals;
+  //! What the CAD export writes (read by the command line, not by the fit itself).
+  Partition_cad cad = Partition_cad::brep;
 };
 
 //! The fit of one partition.

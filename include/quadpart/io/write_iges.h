@@ -13,10 +13,12 @@
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/trim_curve.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/partition_brep.h>
 #include <quadpart/io/patch_brep.h>
 
 #include <algorithm>
 #include <charconv>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -323,6 +325,109 @@ inline void write_iges_brep(std::ostream& out, const Patch_brep& brep, const Ige
                   options, resolution);
 }
 
+//! Parameters of an entity 126 of degree 1 in the plane z = 0 through (u, v) `p` with
+//! knots `t` (multiplicity 2 at the ends): a pcurve of io/partition_brep.h.
+inline std::vector<std::string> iges_entity_126_pcurve(const std::vector<Parameter_point>& p, const std::vector<double>& t) {
+  const int n = static_cast<int>(p.size()) - 1;
+  std::vector<std::string> r;
+  auto add = [&](const std::string& v) { r.push_back(v + ","); };
+  for (const char* x : {"126", "", "1", "1", "0", "1", "0"}) add(*x ? x : std::to_string(n));  // K, degree 1, planar, open, polynomial
+  add(cad_real(t.front()));
+  for (double x : t) add(cad_real(x));
+  add(cad_real(t.back()));
+  for (int k = 0; k <= n; ++k) add("1.");
+  for (const Parameter_point& q : p) {
+    add(cad_real(q.u));
+    add(cad_real(q.v));
+    add("0.");
+  }
+  add(cad_real(t.front()));
+  add(cad_real(t.back()));
+  add("0.");
+  add("0.");
+  r.push_back("1.;");
+  return r;
+}
+
+//! The trimmed B-rep's entities (see the public overload), dependent ones first.
+inline void write_iges_partition_brep(std::ostream& out, const Partition_brep& brep, const Iges_options& options) {
+  if (options.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("write_iges: a B-rep is written with clamped knots only");
+  if (!(options.brep_resolution > 0) || !std::isfinite(options.brep_resolution))
+    throw Invalid_parameter("write_iges: brep_resolution must be a positive number");
+  double max_coord = 0;
+  for (const Bspline_surface& s : brep.surfaces)
+    for (const Vec3& p : s.control_points()) max_coord = std::max({max_coord, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  std::vector<Iges_entity> entities;
+  auto de = [](std::size_t entity) { return std::to_string(2 * entity + 1) + ","; };
+  const std::string dependent = "00010000", independent = "00000000";
+  const std::size_t vertex_list = entities.size();
+  {
+    std::vector<std::string> t = {"502,", std::to_string(brep.vertices.size()) + ","};
+    for (const Vec3& p : brep.vertices)
+      for (double x : {p.x, p.y, p.z}) t.push_back(cad_real(x) + ",");
+    t.back().back() = ';';
+    entities.push_back({502, 1, dependent, "VERTICES", 0, t});
+  }
+  // Per edge its 3D curve and one pcurve per face (entity use 05, parametric).
+  std::vector<std::size_t> curve(brep.edges.size());
+  std::vector<std::array<std::size_t, 2>> pcurve(brep.edges.size());
+  for (std::size_t k = 0; k < brep.edges.size(); ++k) {
+    const Partition_brep_edge& e = brep.edges[k];
+    curve[k] = entities.size();
+    entities.push_back({126, 0, dependent, "EDGE", static_cast<int>(k), iges_entity_126(e.curve)});
+    for (int s = 0; s < 2; ++s)
+      if (e.faces[s] != null_index) {
+        pcurve[k][s] = entities.size();
+        entities.push_back({126, 0, "00010500", "PCURVE", static_cast<int>(k), iges_entity_126_pcurve(e.pcurves[s], e.parameters)});
+      }
+  }
+  const std::size_t edge_list = entities.size();
+  {
+    std::vector<std::string> t = {"504,", std::to_string(brep.edges.size()) + ","};
+    for (std::size_t k = 0; k < brep.edges.size(); ++k)
+      for (const std::string& x : {de(curve[k]), de(vertex_list), std::to_string(brep.edges[k].start + 1) + ",", de(vertex_list),
+                                   std::to_string(brep.edges[k].end + 1) + ","})
+        t.push_back(x);
+    t.back().back() = ';';
+    entities.push_back({504, 1, dependent, "EDGES", 0, t});
+  }
+  std::vector<std::size_t> face(brep.faces.size());
+  for (std::size_t k = 0; k < brep.faces.size(); ++k) {
+    const Brep_face& f = brep.faces[k];
+    const int sub = static_cast<int>(f.patch);
+    const std::size_t surface = entities.size();
+    entities.push_back({128, 0, dependent, "SURFACE", sub, iges_entity_128(brep.surfaces[f.patch])});
+    std::vector<std::string> loop = {"508,", std::to_string(f.loop.size()) + ","};
+    for (const Brep_oriented_edge& o : f.loop) {
+      const Partition_brep_edge& e = brep.edges[o.edge];
+      const int s = e.faces[0] == f.patch ? 0 : 1;
+      for (const std::string& x : {std::string("0,"), de(edge_list), std::to_string(o.edge + 1) + ",", std::string(o.forward ? "1," : "0,"),
+                                   std::string("1,"), std::string("0,"), de(pcurve[o.edge][s])})
+        loop.push_back(x);  // an edge, its orientation, one pcurve (not isoparametric)
+    }
+    loop.back().back() = ';';
+    const std::size_t loop_entity = entities.size();
+    entities.push_back({508, 1, dependent, "LOOP", sub, loop});
+    face[k] = entities.size();
+    entities.push_back({510, 1, dependent, "PATCH", sub, {"510,", de(surface), "1,", "1,", std::to_string(2 * loop_entity + 1) + ";"}});
+  }
+  for (const Brep_shell& sh : brep.shells) {
+    std::vector<std::string> t = {"514,", std::to_string(sh.faces.size()) + ","};
+    for (index_t f : sh.faces) {
+      t.push_back(de(face[f]));
+      t.push_back(brep.faces[f].same_sense ? "1," : "0,");
+    }
+    t.back().back() = ';';
+    const std::size_t shell = entities.size();
+    const int sub = static_cast<int>(sh.component);
+    entities.push_back({514, sh.closed ? 1 : 2, sh.closed ? dependent : independent, "SHELL", sub, t});
+    if (sh.closed) entities.push_back({186, 0, independent, "SOLID", sub, {"186,", de(shell), "1,", "0;"}});
+  }
+  iges_write_file(out, entities, "quadpart: B-rep of trimmed bicubic B-spline faces", max_coord, options,
+                  internal::brep_length(brep.diagonal, options.brep_resolution));
+}
+
 } // namespace internal
 
 //! Writes the B-rep `brep` (io/patch_brep.h) to `out` with the IGES B-rep entities: one
@@ -419,6 +524,23 @@ inline void write_iges(const std::string& path, const std::vector<Bspline_surfac
   const std::size_t slash = path.find_last_of('/');
   options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
   internal::write_file_atomically(path, [&](std::ostream& out) { write_iges(out, surfaces, trims, options); });
+}
+
+//! Writes the trimmed B-rep of bi-monotone partitions (io/partition_brep.h) to `out` with
+//! the IGES B-rep entities as `write_iges(…, const Patch_brep&)` does, and with
+//! parameter-space curves: per edge its 3D curve (126) and one degree-1 pcurve (126, z = 0,
+//! entity use 05) per face, which the face's loop (508) lists after the edge; faces (510)
+//! labelled "PATCH", subscript k.
+//! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive resolution
+inline void write_iges(std::ostream& out, const Partition_brep& brep, const Iges_options& options = {}) {
+  internal::write_iges_partition_brep(out, brep, options);
+}
+
+//! Writes the trimmed B-rep to `path` atomically; see the stream overload.
+inline void write_iges(const std::string& path, const Partition_brep& brep, Iges_options options = {}) {
+  const std::size_t slash = path.find_last_of('/');
+  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
+  internal::write_file_atomically(path, [&](std::ostream& out) { write_iges(out, brep, options); });
 }
 
 } // namespace quadpart

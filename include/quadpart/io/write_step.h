@@ -25,6 +25,7 @@
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/trim_curve.h>
 #include <quadpart/io/internal/atomic_file.h>
+#include <quadpart/io/partition_brep.h>
 #include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>  // internal::cad_real
 
@@ -273,6 +274,38 @@ inline int step_curve(Step_data& d, const Brep_curve& c) {
                ",.UNSPECIFIED.)");
 }
 
+//! Shells as CLOSED_SHELL + MANIFOLD_SOLID_BREP or OPEN_SHELL, their representations and
+//! the shape definition (shared by both B-rep forms; `face[k]` is face k's id).
+inline void step_shells(Step_data& d, const Step_context& c, const std::vector<Brep_shell>& shells, const std::vector<int>& face) {
+  std::string solids, open_shells;
+  for (const Brep_shell& sh : shells) {
+    const std::string name = "'component " + std::to_string(sh.component) + "'";
+    std::string faces = "(";
+    for (std::size_t k = 0; k < sh.faces.size(); ++k) faces += (k ? "," : "") + Step_data::ref(face[sh.faces[k]]);
+    faces += ')';
+    if (sh.closed) {
+      const int shell = d.add("CLOSED_SHELL(" + name + ',' + faces + ")");
+      solids += ',' + Step_data::ref(d.add("MANIFOLD_SOLID_BREP(" + name + ',' + Step_data::ref(shell) + ")"));
+    } else {
+      open_shells += (open_shells.empty() ? "" : ",") + Step_data::ref(d.add("OPEN_SHELL(" + name + ',' + faces + ")"));
+    }
+  }
+  std::vector<int> reps;
+  const std::string placement = Step_data::ref(c.placement), context = Step_data::ref(c.context);
+  if (!solids.empty())
+    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + solids + ")," + context + ")"));
+  if (!open_shells.empty()) {
+    const int model = d.add("SHELL_BASED_SURFACE_MODEL('',(" + open_shells + "))");
+    reps.push_back(d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ',' +
+                         Step_data::ref(model) + ")," + context + ")"));
+  }
+  if (reps.empty())
+    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ")," + context + ")"));
+  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(c.product_definition_shape) + ',' + Step_data::ref(reps[0]) + ")");
+  if (reps.size() == 2)
+    d.add("SHAPE_REPRESENTATION_RELATIONSHIP('','open shells'," + Step_data::ref(reps[0]) + ',' + Step_data::ref(reps[1]) + ")");
+}
+
 //! The B-rep file (see the public overload).
 inline void write_step_brep(std::ostream& out, const Patch_brep& brep, const Step_options& options) {
   if (options.knot_form != Knot_form::clamped)
@@ -310,35 +343,69 @@ inline void write_step_brep(std::ostream& out, const Patch_brep& brep, const Ste
     face[k] = d.add("ADVANCED_FACE(" + name + ",(" + Step_data::ref(bound) + ")," + Step_data::ref(surface) +
                     (f.same_sense ? ",.T.)" : ",.F.)"));
   }
-  std::string solids, open_shells;
-  for (const Brep_shell& sh : brep.shells) {
-    const std::string name = "'component " + std::to_string(sh.component) + "'";
-    std::string faces = "(";
-    for (std::size_t k = 0; k < sh.faces.size(); ++k) faces += (k ? "," : "") + Step_data::ref(face[sh.faces[k]]);
-    faces += ')';
-    if (sh.closed) {
-      const int shell = d.add("CLOSED_SHELL(" + name + ',' + faces + ")");
-      solids += ',' + Step_data::ref(d.add("MANIFOLD_SOLID_BREP(" + name + ',' + Step_data::ref(shell) + ")"));
-    } else {
-      open_shells += (open_shells.empty() ? "" : ",") + Step_data::ref(d.add("OPEN_SHELL(" + name + ',' + faces + ")"));
+  step_shells(d, c, brep.shells, face);
+  out << "ENDSEC;\nEND-ISO-10303-21;\n";
+}
+
+//! The trimmed B-rep of bi-monotone partitions (see the public overload).
+inline void write_step_partition_brep(std::ostream& out, const Partition_brep& brep, const Step_options& options) {
+  if (options.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("write_step: a B-rep is written with clamped knots only");
+  if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
+    throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
+  Step_data d(out);
+  const double unc = internal::brep_length(brep.diagonal, options.brep_uncertainty);
+  const Step_context c = step_preamble(out, d, options,
+                                       "quadpart: trimmed bicubic B-spline faces sharing their edges, one shell per component",
+                                       unc, "quadpart trimmed B-rep");
+  const int context_2d = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(2)PARAMETRIC_REPRESENTATION_CONTEXT()"
+                               "REPRESENTATION_CONTEXT('2D SPACE',''))");
+  std::vector<int> surface(brep.faces.size());
+  for (std::size_t k = 0; k < surface.size(); ++k)
+    surface[k] = step_surface(d, brep.surfaces[brep.faces[k].patch], "'partition " + std::to_string(brep.faces[k].patch) + "'");
+  std::vector<int> vertex(brep.vertices.size()), edge(brep.edges.size());
+  for (std::size_t k = 0; k < vertex.size(); ++k)
+    vertex[k] = d.add("VERTEX_POINT(''," + Step_data::ref(d.point(brep.vertices[k])) + ")");
+  for (std::size_t k = 0; k < edge.size(); ++k) {
+    const Partition_brep_edge& e = brep.edges[k];
+    const int curve = step_curve(d, e.curve);
+    // Degree-1 pcurves, knots at the chain's vertices (multiplicity 2 at the ends).
+    std::string mult = "(", knots = "(";
+    for (std::size_t q = 0; q < e.parameters.size(); ++q) {
+      mult += (q ? "," : "") + std::string(q == 0 || q + 1 == e.parameters.size() ? "2" : "1");
+      knots += (q ? "," : "") + cad_real(e.parameters[q]);
     }
+    std::string pcurves;
+    for (int s = 0; s < 2; ++s) {
+      if (e.faces[s] == null_index) continue;
+      std::string pts = "(";
+      for (const Parameter_point& p : e.pcurves[s])
+        pts += (pts.size() > 1 ? "," : "") + Step_data::ref(d.add("CARTESIAN_POINT('',(" + cad_real(p.u) + ',' + cad_real(p.v) + "))"));
+      const int c2 = d.add("B_SPLINE_CURVE_WITH_KNOTS('',1," + pts + "),.POLYLINE_FORM.,.F.,.F.," + mult + ")," + knots +
+                           "),.UNSPECIFIED.)");
+      const int rep = d.add("DEFINITIONAL_REPRESENTATION('',(" + Step_data::ref(c2) + ")," + Step_data::ref(context_2d) + ")");
+      pcurves += (pcurves.empty() ? "" : ",") + Step_data::ref(d.add("PCURVE(''," + Step_data::ref(surface[e.faces[s]]) + ',' +
+                                                                   Step_data::ref(rep) + ")"));
+    }
+    const int sc = d.add("SURFACE_CURVE(''," + Step_data::ref(curve) + ",(" + pcurves + "),.CURVE_3D.)");
+    edge[k] = d.add("EDGE_CURVE('edge " + std::to_string(k) + "'," + Step_data::ref(vertex[e.start]) + ',' +
+                    Step_data::ref(vertex[e.end]) + ',' + Step_data::ref(sc) + ",.T.)");
   }
-  // Solids in an advanced B-rep representation, open shells in a surface model; with both,
-  // the second is related to the first (SHAPE_REPRESENTATION_RELATIONSHIP).
-  std::vector<int> reps;
-  const std::string placement = Step_data::ref(c.placement), context = Step_data::ref(c.context);
-  if (!solids.empty())
-    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + solids + ")," + context + ")"));
-  if (!open_shells.empty()) {
-    const int model = d.add("SHELL_BASED_SURFACE_MODEL('',(" + open_shells + "))");
-    reps.push_back(d.add("MANIFOLD_SURFACE_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ',' +
-                         Step_data::ref(model) + ")," + context + ")"));
+  std::vector<int> face(brep.faces.size());
+  for (std::size_t k = 0; k < face.size(); ++k) {
+    const Brep_face& f = brep.faces[k];
+    std::string loop = "(";
+    for (std::size_t r = 0; r < f.loop.size(); ++r) {
+      const Brep_oriented_edge& o = f.same_sense ? f.loop[r] : f.loop[f.loop.size() - 1 - r];
+      const bool forward = f.same_sense ? o.forward : !o.forward;
+      loop += (r ? "," : "") + Step_data::ref(d.add("ORIENTED_EDGE('',*,*," + Step_data::ref(edge[o.edge]) + (forward ? ",.T.)" : ",.F.)")));
+    }
+    const int edge_loop = d.add("EDGE_LOOP(''," + loop + "))");
+    const int bound = d.add("FACE_OUTER_BOUND(''," + Step_data::ref(edge_loop) + ",.T.)");
+    face[k] = d.add("ADVANCED_FACE('partition " + std::to_string(f.patch) + "',(" + Step_data::ref(bound) + ")," +
+                    Step_data::ref(surface[k]) + (f.same_sense ? ",.T.)" : ",.F.)"));
   }
-  if (reps.empty())
-    reps.push_back(d.add("ADVANCED_BREP_SHAPE_REPRESENTATION(" + c.product_name + ",(" + placement + ")," + context + ")"));
-  d.add("SHAPE_DEFINITION_REPRESENTATION(" + Step_data::ref(c.product_definition_shape) + ',' + Step_data::ref(reps[0]) + ")");
-  if (reps.size() == 2)
-    d.add("SHAPE_REPRESENTATION_RELATIONSHIP('','open shells'," + Step_data::ref(reps[0]) + ',' + Step_data::ref(reps[1]) + ")");
+  step_shells(d, c, brep.shells, face);
   out << "ENDSEC;\nEND-ISO-10303-21;\n";
 }
 } // namespace internal
@@ -396,6 +463,27 @@ inline void write_step(std::ostream& out, const Patch_brep& brep, const Step_opt
 
 //! Writes the B-rep to `path` atomically; see the stream overload.
 inline void write_step(const std::string& path, const Patch_brep& brep, Step_options options = {}) {
+  const std::size_t slash = path.find_last_of('/');
+  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
+  internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, brep, options); });
+}
+
+//! Writes the trimmed B-rep of bi-monotone partitions (io/partition_brep.h) to `out` as
+//! STEP AP214: each vertex a VERTEX_POINT; each edge an EDGE_CURVE on a SURFACE_CURVE
+//! whose 3D curve is the edge's B_SPLINE_CURVE_WITH_KNOTS and whose associated geometry
+//! is one PCURVE per face (a degree-1 B_SPLINE_CURVE_WITH_KNOTS in the face surface's
+//! (u, v), in a DEFINITIONAL_REPRESENTATION); each face an ADVANCED_FACE named
+//! 'partition k' on its B_SPLINE_SURFACE_WITH_KNOTS bounded by one oriented edge per
+//! chain; shells as `write_step(…, const Patch_brep&)`. Length uncertainty:
+//! `options.brep_uncertainty` × `brep.diagonal` (edges whose faces' surfaces do not meet
+//! that closely get their gap, `Partition_brep_edge::gap`, as tolerance in a reader).
+//! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive uncertainty
+inline void write_step(std::ostream& out, const Partition_brep& brep, const Step_options& options = {}) {
+  internal::write_step_partition_brep(out, brep, options);
+}
+
+//! Writes the trimmed B-rep to `path` atomically; see the stream overload.
+inline void write_step(const std::string& path, const Partition_brep& brep, Step_options options = {}) {
   const std::size_t slash = path.find_last_of('/');
   options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
   internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, brep, options); });

@@ -4,7 +4,7 @@
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
 //!   `control_ratio`, `fit_boundaries`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
-//!   partition (3.7; key `control_ratio`).
+//!   partition (3.7; keys `control_ratio`, `cad`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
 #ifndef QUADPART_PIPELINE_FITTING_STAGES_H
 #define QUADPART_PIPELINE_FITTING_STAGES_H
@@ -80,7 +80,12 @@ struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bim
           "and trimmed (thesis 3.7), interpolation applies to quad layouts only"},
          &Bimonotone_fit_options::method,
          {{"approximate", Fit_method::approximate}}},
-        {internal::control_ratio_info(), &Bimonotone_fit_options::control_ratio}};
+        {internal::control_ratio_info(), &Bimonotone_fit_options::control_ratio},
+        {{"cad", "", "-", 0, 0,
+          "brep: the CAD files hold one shell of trimmed faces per component sharing their edges (a pcurve on each "
+          "face); surfaces: each partition's trimmed surface on its own"},
+         &Bimonotone_fit_options::cad,
+         {{"brep", Partition_cad::brep}, {"surfaces", Partition_cad::surfaces}}}};
     return b;
   }
   void check() const {}
