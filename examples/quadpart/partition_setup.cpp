@@ -31,7 +31,8 @@ const std::vector<std::string>& key_order() {
       "feature_angle", "gamma",     "alpha",        "epsilon",        "crease_angle",       "feature_curve_angle",
       "min_feature_length", "ev_clearance", "eta",  "search",         "seed",               "chi",
       "max_graphs",    "time_limit_s", "threads",   "nonflatness",    "feature_length",     "feature_neighbours",
-      "shape",         "planarity", "fit",          "control_ratio",  "fit_boundaries",     "features",
+      "shape",         "planarity", "fit",          "control_ratio",  "fit_boundaries",     "cad",
+      "features",
       "refine"};
   return k;
 }

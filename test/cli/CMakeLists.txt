@@ -74,6 +74,22 @@ if(TARGET quadpart_occt_check)
   endforeach()
 endif()
 
+# bimonotone --fit (cad=brep): one trimmed B-rep shell per component, strictly on a
+# generated box (planar partitions: exact fits, no gap), relaxed on a shared curved mesh
+# (tolerances = the measured gaps; see cad_brep.cmake).
+if(TARGET quadpart_occt_check)
+  add_test(NAME cli_cad_brep_gen_box_bimonotone COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+    -DCHECK=$<TARGET_FILE:quadpart_occt_check> -DGENERATE=gen_box -DPIPELINE=bimonotone
+    -DOUT=${OUT}/cad_gen_box_bimonotone -P ${CMAKE_CURRENT_SOURCE_DIR}/cad_brep.cmake)
+  add_test(NAME cli_cad_brep_3holes_bimonotone COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+    -DCHECK=$<TARGET_FILE:quadpart_occt_check> -DMESH=${QUADPART_DATA_DIR}/3holes.obj -DPIPELINE=bimonotone
+    -DRELAXED=ON -DOUT=${OUT}/cad_3holes_bimonotone -P ${CMAKE_CURRENT_SOURCE_DIR}/cad_brep.cmake)
+  if("address" IN_LIST QUADPART_SANITIZE)
+    set_tests_properties(cli_cad_brep_gen_box_bimonotone cli_cad_brep_3holes_bimonotone PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/test/sanitizer/lsan_opencascade.supp:print_suppressions=0")
+  endif()
+endif()
+
 # enum: cut-and-merge enumeration (4.3) on generated meshes; limits fall back to pf, honestly reported.
 add_test(NAME cli_partition_enum_box COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DOUT=${OUT}/enum_box
   -P ${CMAKE_CURRENT_SOURCE_DIR}/enum.cmake)

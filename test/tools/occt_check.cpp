@@ -15,6 +15,12 @@
 // whose G0 gap `fit.continuity.g0_gap.max` exceeds 1e-9 of the diagonal (sides fitted
 // apart), <= 1.01 times that gap. Exit 0 when read (and every check holds), 1 when not
 // read, 3 when a check fails (each failure named on stderr).
+// quadpart_occt_check FILE MESH REPORT --relaxed: for the trimmed B-rep of bi-monotone
+// partitions, whose least-squares faces leave gaps along their shared edges that a reader
+// may close by splitting or adding edges: valid, one solid per closed shell and one shell
+// per component, no edge of more than two faces, tolerances <= 1.01 times the largest of
+// `fit.brep.max_edge_gap`, `max_vertex_gap` (or 1e-7 of the diagonal); faces, edges,
+// free edges and volume are printed, not checked.
 // quadpart (CGAL) before OpenCASCADE, whose Handle macro CGAL's headers cannot take.
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/io/read_polygon_soup.h>
@@ -120,7 +126,8 @@ int main(int argc, char** argv) {
     write_generated(argv[2]);
     return 0;
   }
-  if (argc < 2 || argc > 4) {
+  const bool relaxed = argc == 5 && std::string(argv[4]) == "--relaxed";
+  if (argc < 2 || argc > 5 || (argc == 5 && !relaxed)) {
     std::cerr << "usage: quadpart_occt_check FILE.step|FILE.igs [MESH [REPORT]]\n";
     return 2;
   }
@@ -146,7 +153,7 @@ int main(int argc, char** argv) {
       std::cout << ", \"mesh\": {\"diagonal\": " << quadpart::internal::bbox_diagonal(m.points) << ", \"volume\": " << volume
                 << ", \"boundary_edges\": " << boundary_edges << ", \"boundary_loops\": " << report.boundary_loops
                 << ", \"components\": " << t.num_components() << "}";
-      if (argc == 4) {
+      if (argc >= 4) {
         std::ifstream in(argv[3]);
         const nlohmann::json r = nlohmann::json::parse(in);
         const nlohmann::json& b = r.at("fit").at("brep");
@@ -154,8 +161,9 @@ int main(int argc, char** argv) {
         const double g0 = r.at("fit").at("continuity").at("g0_gap").at("max").get<double>();
         const int closed = b.at("closed_shells").get<int>(), open = b.at("open_shells").get<int>();
         const double tolerance = std::max(s.max_edge_tolerance, s.max_vertex_tolerance);
-        const bool strict = r.at("t_junctions").get<int>() == 0 || g0 <= 1e-9 * diag;
-        const double bound = strict ? 1e-7 * diag : std::max(1e-7 * diag, 1.01 * g0);
+        const bool strict = !relaxed && (r.at("t_junctions").get<int>() == 0 || g0 <= 1e-9 * diag);
+        const double gap = relaxed ? std::max(b.at("max_edge_gap").get<double>(), b.at("max_vertex_gap").get<double>()) : g0;
+        const double bound = strict ? 1e-7 * diag : std::max(1e-7 * diag, 1.01 * gap);
         auto expect = [&](bool ok, const std::string& what) {
           if (!ok) std::cerr << argv[1] << ": " << what << "\n";
           failures += ok ? 0 : 1;
@@ -164,13 +172,15 @@ int main(int argc, char** argv) {
         expect(s.valid, "BRepCheck_Analyzer: not valid");
         expect(s.solids == closed, std::to_string(s.solids) + " solids, " + std::to_string(closed) + " closed shells written");
         expect(s.shells == closed + open, std::to_string(s.shells) + " shells read");
-        expect(s.faces == b.at("faces").get<int>(), std::to_string(s.faces) + " faces read");
-        expect(s.edges == b.at("edges").get<int>(), std::to_string(s.edges) + " edges read");
         expect(s.other_edges == 0, std::to_string(s.other_edges) + " edges with more than two faces");
-        expect(s.free_edges == b.at("boundary_edges").get<int>(), std::to_string(s.free_edges) + " free edges");
-        expect(s.free_wires == static_cast<int>(report.boundary_loops), std::to_string(s.free_wires) + " free wires");
         expect(tolerance <= bound, "tolerance " + std::to_string(tolerance / diag) + " of the diagonal");
-        if (open == 0)
+        if (!relaxed) {
+          expect(s.faces == b.at("faces").get<int>(), std::to_string(s.faces) + " faces read");
+          expect(s.edges == b.at("edges").get<int>(), std::to_string(s.edges) + " edges read");
+          expect(s.free_edges == b.at("boundary_edges").get<int>(), std::to_string(s.free_edges) + " free edges");
+          expect(s.free_wires == static_cast<int>(report.boundary_loops), std::to_string(s.free_wires) + " free wires");
+        }
+        if (open == 0 && !relaxed)
           expect(volume != 0 && s.volume > 0 && std::abs(s.volume / std::abs(volume) - 1) <= 0.01,
                  "volume " + std::to_string(s.volume) + ", mesh " + std::to_string(volume));
         std::cout << ", \"checks\": {\"strict_tolerance\": " << (strict ? "true" : "false") << ", \"failures\": " << failures
