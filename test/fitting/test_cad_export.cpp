@@ -15,12 +15,14 @@
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/io/internal/curve_segment.h>
+#include <quadpart/io/partition_brep.h>
 #include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
 #include <quadpart/io/write_step.h>
 #include <quadpart/layout/complete_layout.h>
 #include <quadpart/mesh/generators.h>
 #include <quadpart/mesh/make_quad_mesh.h>
+#include <quadpart/partition_bimonotone.h>
 #include <quadpart/partition_path_flipping.h>
 #include <quadpart/tracing/trace_motorcycle_graph.h>
 
@@ -608,6 +610,98 @@ BOOST_AUTO_TEST_CASE(opencascade_reads_trimmed_partitions) {
 #endif
 }
 
+
+// The trimmed B-rep of bi-monotone partitions (io/partition_brep.h) on a closed mesh:
+// every edge used by its two faces, once forward and once reversed; loops closed; the 3D
+// curve the owner surface's image of its pcurve; on planar partitions no gap. Read back
+// by OpenCASCADE: one valid solid, no free edge, tolerances 1e-7, the box's volume.
+void check_partition_brep(const Quad_mesh& m, const Partition_brep& b, const Partition_surfaces& fitted, bool planar) {
+  const double diag = b.diagonal;
+  std::vector<int> forward(b.edges.size(), 0), backward(b.edges.size(), 0);
+  for (const Brep_face& f : b.faces) {
+    BOOST_TEST_REQUIRE(!f.loop.empty());
+    for (std::size_t k = 0; k < f.loop.size(); ++k) {
+      const Brep_oriented_edge &o = f.loop[k], &n = f.loop[(k + 1) % f.loop.size()];
+      const Partition_brep_edge &e = b.edges[o.edge], &en = b.edges[n.edge];
+      BOOST_TEST((o.forward ? e.end : e.start) == (n.forward ? en.start : en.end));  // the loop is closed
+      (o.forward ? forward : backward)[o.edge] += 1;
+      BOOST_TEST(e.faces[o.forward ? 0 : 1] == f.patch);  // forward on its left face
+    }
+  }
+  for (std::size_t k = 0; k < b.edges.size(); ++k) {
+    const Partition_brep_edge& e = b.edges[k];
+    BOOST_TEST(forward[k] == 1);
+    BOOST_TEST(backward[k] == 1);
+    BOOST_TEST(e.parameters.size() == e.mesh_vertices.size());
+    // the curve through the exact surface points of the owner, and through the mesh's vertices on planes
+    const int os = e.faces[0] == e.owner ? 0 : 1;
+    for (std::size_t q = 0; q + 1 < e.parameters.size(); ++q)
+      for (double x : {0.0, 0.3, 0.5}) {
+        const double t = e.parameters[q] + x * (e.parameters[q + 1] - e.parameters[q]);
+        const Parameter_point a = internal::pcurve_point(e.parameters, e.pcurves[os], t);
+        const Vec3 c = brep_test_de_boor(e.curve.knots, e.curve.control_points, t);
+        BOOST_TEST(norm(c - b.surfaces[e.owner].evaluate(a.u, a.v)) <= 1e-12 * diag);
+      }
+    if (planar) {
+      BOOST_TEST(e.gap <= 1e-9 * diag);
+      BOOST_TEST(norm(e.curve.control_points.front() - m.points[e.mesh_vertices.front()]) <= 1e-9 * diag);
+    }
+  }
+  BOOST_TEST(b.faces.size() == fitted.surfaces.size());
+  BOOST_TEST(b.num_boundary_edges() == 0u);
+  if (planar) BOOST_TEST(b.max_vertex_gap() <= 1e-9 * diag);
+}
+
+BOOST_AUTO_TEST_CASE(trimmed_partitions_as_one_brep) {
+  for (const bool two : {false, true}) {
+    const Polygon_soup soup = two ? make_two_boxes(4) : make_subdivided_box(6, Vec3(2, 2, 2));
+    const Quad_mesh m = make_quad_mesh(soup);
+    const Bimonotone_partitioning r = partition_bimonotone(m, Bimonotone_partition_options{});
+    BOOST_TEST_REQUIRE(r.layout.checks.all());
+    const Partition_surfaces fitted = fit_bimonotone_partitions(m, r.layout);
+    const Partition_brep b = make_partition_brep(m, r.layout, fitted);
+    BOOST_TEST(b.shells.size() == (two ? 2u : 1u));
+    BOOST_TEST(b.num_closed_shells() == b.shells.size());
+    check_partition_brep(m, b, fitted, true);
+    if (!two) {  // Euler: a box has V − E + F = 2
+      BOOST_TEST(static_cast<long>(b.vertices.size()) - static_cast<long>(b.edges.size()) + static_cast<long>(b.faces.size()) == 2);
+    }
+#ifdef QUADPART_HAVE_OCCT
+    const std::string file = two ? "partition_brep_two_boxes" : "partition_brep_box";
+    write_step(output(file + ".step"), b);
+    write_iges(output(file + ".igs"), b);
+    for (const std::string ext : {".step", ".igs"}) {
+      BOOST_TEST_CONTEXT(file + ext) {
+        const Occt_brep_summary s = summarise_occt_shape(read_cad_file(output(file + ext)));
+        BOOST_TEST_REQUIRE(s.read);
+        BOOST_TEST(s.valid);
+        BOOST_TEST(s.solids == static_cast<int>(b.shells.size()));
+        BOOST_TEST(s.faces == static_cast<int>(b.faces.size()));
+        BOOST_TEST(s.edges == static_cast<int>(b.edges.size()));
+        BOOST_TEST(s.free_edges == 0);
+        BOOST_TEST(std::max(s.max_edge_tolerance, s.max_vertex_tolerance) <= 1e-7 * b.diagonal * 1.000001);
+        BOOST_TEST(std::abs(s.volume - (two ? 2.0 : 8.0)) <= 1e-6 * (two ? 2.0 : 8.0));
+      }
+    }
+#endif
+  }
+  // a curved closed mesh: the gap measured, the same as the continuity measure's
+  const Quad_mesh m = make_quad_mesh(make_structured_torus(24, 12));
+  const Bimonotone_partitioning r = partition_bimonotone(m, Bimonotone_partition_options{});
+  if (r.layout.checks.all()) {
+    const Partition_surfaces fitted = fit_bimonotone_partitions(m, r.layout);
+    const Partition_brep b = make_partition_brep(m, r.layout, fitted);
+    check_partition_brep(m, b, fitted, false);
+    BOOST_TEST(b.max_edge_gap() > 0);
+    BOOST_TEST(b.max_edge_gap() <= fitted.deviation.both.max * 4 + 1e-12);
+  }
+  // a layout that is not the fit's
+  const Quad_mesh box = make_quad_mesh(make_subdivided_box(6, Vec3(2, 2, 2)));
+  const Bimonotone_partitioning rb = partition_bimonotone(box, Bimonotone_partition_options{});
+  Partition_surfaces fitted = fit_bimonotone_partitions(box, rb.layout);
+  fitted.trims.pop_back();
+  BOOST_CHECK_THROW(make_partition_brep(box, rb.layout, fitted), Invalid_parameter);
+}
 
 BOOST_AUTO_TEST_CASE(curve_segment_is_the_curve_on_its_range) {
   // A clamped cubic with non-uniform knots (a double knot at 4); pieces over ranges that
