@@ -91,6 +91,7 @@ std::vector<Design_row> transcription() {
       // deviation: the table gives it to bimonotone too; the trimmed fit does not take it
       // yet, so only the quad layouts' fitting binds it
       {"fit_tolerance", {{"fit", "0.001"}}, "[0, 1]"},
+      {"cad", {{"fit_bimonotone", "surfaces"}}, ""},
   };
 }
 
