@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -54,37 +56,59 @@ std::vector<Quad_mesh> small_meshes() {
   return out;
 }
 
-// The terminals of thesis 4.3.2 as the plain definition: one full Dijkstra
-// (compute_geodesic_distances) from every extraordinary vertex, d(a, b) from the run of the
-// smaller vertex, the farthest pair first in (i, j) order, groups by the nearer of p1, p2
-// (ties to p1), centres by the least sum (ties to the smaller vertex).
-Cut_terminals terminals_by_full_runs(const Quad_mesh& m) {
+// The terminals of thesis 4.3.2 as the plain definition: one full Dijkstra (a binary
+// heap, written here) from every vertex of `ev` over select_terminals' integer edge
+// lengths, all k² distances, the farthest pair first in (i, j) order, groups by the
+// nearer of p1, p2 (ties to p1), centres by the least sum (ties to the smaller vertex).
+Cut_terminals terminals_by_full_runs(const Quad_mesh& m, std::vector<index_t> ev = {}) {
   const Quad_topology& t = m.topology;
-  std::vector<index_t> ev;
-  for (index_t v = 0; v < t.num_vertices(); ++v)
-    if (t.is_extraordinary(v)) ev.push_back(v);
+  if (ev.empty())
+    for (index_t v = 0; v < t.num_vertices(); ++v)
+      if (t.is_extraordinary(v)) ev.push_back(v);
+  std::sort(ev.begin(), ev.end());
+  ev.erase(std::unique(ev.begin(), ev.end()), ev.end());
   Cut_terminals out;
   const std::size_t k = ev.size();
   if (k < 2) return out;
-  double unit = 1;
-  const std::vector<double> length = internal::edge_lengths_in_safe_unit(m, unit);
-  std::vector<std::vector<double>> d(k, std::vector<double>(k, 0.0));
+  double quantum = 1, unit = 1;
+  const std::vector<std::uint64_t> length = internal::terminal_edge_lengths(m, k, quantum, unit);
+  using D = std::uint64_t;
+  const D inf = std::numeric_limits<D>::max();
+  std::vector<std::vector<D>> d(k, std::vector<D>(k, inf));
   for (std::size_t i = 0; i < k; ++i) {
-    const std::vector<double> di = compute_geodesic_distances(m, length, {ev[i]});
-    for (std::size_t j = i + 1; j < k; ++j) d[i][j] = d[j][i] = di[ev[j]];
+    std::vector<D> dist(t.num_vertices(), inf);
+    std::priority_queue<std::pair<D, index_t>, std::vector<std::pair<D, index_t>>, std::greater<>> q;
+    dist[ev[i]] = 0;
+    q.push({0, ev[i]});
+    while (!q.empty()) {
+      const auto [dv, v] = q.top();
+      q.pop();
+      if (dv > dist[v]) continue;
+      const index_t o0 = t.vertex_halfedge(v);
+      if (o0 == null_index) continue;
+      index_t o = o0;
+      do {
+        const index_t w = t.target(o);
+        if (dv + length[t.edge(o)] < dist[w]) dist[w] = dv + length[t.edge(o)], q.push({dist[w], w});
+        o = t.rotate_ccw(o);
+      } while (o != o0);
+    }
+    for (std::size_t j = 0; j < k; ++j) d[i][j] = dist[ev[j]];
   }
   std::size_t a = 0, b = 1;
   for (std::size_t i = 0; i < k; ++i)
-    for (std::size_t j = i + 1; j < k; ++j)
+    for (std::size_t j = i + 1; j < k; ++j) {
+      BOOST_TEST_REQUIRE(d[i][j] == d[j][i]);  // integer lengths: symmetric, whichever run
       if (d[i][j] > d[a][b]) a = i, b = j;
-  out.p1 = ev[a], out.p2 = ev[b], out.farthest_distance = d[a][b] / unit;
+    }
+  out.p1 = ev[a], out.p2 = ev[b], out.farthest_distance = static_cast<double>(d[a][b]) * quantum / unit;
   std::vector<std::size_t> g[2];
   for (std::size_t i = 0; i < k; ++i) g[i == b || (i != a && d[i][b] < d[i][a])].push_back(i);
   index_t c[2] = {null_index, null_index};
   for (int s = 0; s < 2; ++s) {
-    double best = std::numeric_limits<double>::infinity();
+    D best = inf;
     for (std::size_t i : g[s]) {
-      double sum = 0;
+      D sum = 0;
       for (std::size_t j : g[s]) sum += d[i][j];
       if (sum < best) best = sum, c[s] = ev[i];
       (s == 0 ? out.source_group : out.sink_group).push_back(ev[i]);
@@ -92,6 +116,18 @@ Cut_terminals terminals_by_full_runs(const Quad_mesh& m) {
   }
   out.source = c[0], out.sink = c[1];
   return out;
+}
+
+void check_same_terminals(const Cut_terminals& fast, const Cut_terminals& full, const std::string& what) {
+  BOOST_TEST_CONTEXT(what) {
+    BOOST_TEST(fast.source == full.source);
+    BOOST_TEST(fast.sink == full.sink);
+    BOOST_TEST(fast.p1 == full.p1);
+    BOOST_TEST(fast.p2 == full.p2);
+    BOOST_TEST(fast.farthest_distance == full.farthest_distance);  // bit for bit
+    BOOST_TEST(fast.source_group == full.source_group);
+    BOOST_TEST(fast.sink_group == full.sink_group);
+  }
 }
 
 } // namespace
@@ -154,7 +190,7 @@ BOOST_AUTO_TEST_CASE(box_corners_split_four_and_four) {
   const Quad_mesh m = make_quad_mesh(make_subdivided_box(3));
   const Cut_terminals c = select_terminals(m);
   BOOST_TEST_REQUIRE(c.found());
-  BOOST_TEST(c.farthest_distance == 3.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(c.farthest_distance == 3.0, boost::test_tools::tolerance(1e-9));  // edge lengths in integer quanta
   BOOST_TEST(c.source_group.size() == 4u);
   BOOST_TEST(c.sink_group.size() == 4u);
   BOOST_TEST(c.source == c.p1);
@@ -198,25 +234,24 @@ BOOST_AUTO_TEST_CASE(symmetric_cross_balances_groups) {
   }
 }
 
-// select_terminals' runs (each stopped once the later vertices are settled, on a renumbered
-// adjacency with a radix heap) give exactly the terminals of the full runs: on the real
-// meshes but neptune and on the sub-meshes of their first cut, whose cut boundaries add
-// extraordinary vertices (about 2 s in all).
+// select_terminals' bounded search (farthest pair by bounding diameters, centres by lower
+// bounds of their sums, runs stopped once the wanted vertices are settled) gives exactly
+// the terminals of the plain definition, all k² distances: on the real meshes but neptune
+// and on the sub-meshes of their first cut, whose cut boundaries add extraordinary
+// vertices; with far fewer Dijkstra runs than vertices where there are many.
 BOOST_AUTO_TEST_CASE(terminals_equal_those_of_full_dijkstra_runs) {
-  auto same = [](const Quad_mesh& m, const std::string& what) {
-    const Cut_terminals fast = select_terminals(m), full = terminals_by_full_runs(m);
-    BOOST_TEST_CONTEXT(what) {
-      BOOST_TEST(fast.source == full.source);
-      BOOST_TEST(fast.sink == full.sink);
-      BOOST_TEST(fast.p1 == full.p1);
-      BOOST_TEST(fast.p2 == full.p2);
-      BOOST_TEST(fast.farthest_distance == full.farthest_distance);  // bit for bit
-      BOOST_TEST(fast.source_group == full.source_group);
-      BOOST_TEST(fast.sink_group == full.sink_group);
-    }
+  std::size_t checked = 0, runs_total = 0, k_total = 0;
+  auto same = [&](const Quad_mesh& m, const std::string& what) {
+    std::vector<index_t> ev;
+    for (index_t v = 0; v < m.topology.num_vertices(); ++v)
+      if (m.topology.is_extraordinary(v)) ev.push_back(v);
+    std::size_t runs = 0;
+    const Cut_terminals fast = select_terminals(m, ev, &runs);
+    check_same_terminals(fast, terminals_by_full_runs(m), what);
+    BOOST_TEST(runs <= ev.size());
+    if (ev.size() >= 50) runs_total += runs, k_total += ev.size();
     return fast;
   };
-  std::size_t checked = 0;
   for (const quadpart_test::Real_mesh& rm : quadpart_test::real_meshes()) {
     if (rm.file == "neptune.obj") continue;
     const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(rm.file));
@@ -231,6 +266,37 @@ BOOST_AUTO_TEST_CASE(terminals_equal_those_of_full_dijkstra_runs) {
     }
   }
   BOOST_TEST(checked >= 30u);
+  // The point of the bounds: on the meshes with ≥ 50 extraordinary vertices, together
+  // fewer than half the runs of the plain definition.
+  BOOST_TEST(2 * runs_total < k_total);
+}
+
+// Random vertex sets on generated meshes, symmetric ones among them (equal distances
+// everywhere: every tie rule is exercised), fixed seeds.
+BOOST_AUTO_TEST_CASE(random_vertex_sets_equal_the_plain_definition) {
+  std::vector<std::pair<std::string, Quad_mesh>> meshes;
+  meshes.push_back({"box 4", make_quad_mesh(make_subdivided_box(4))});
+  meshes.push_back({"grid 9x7", make_quad_mesh(make_open_grid(9, 7, 1.0, 1.0))});
+  meshes.push_back({"torus", make_quad_mesh(make_structured_torus(12, 8, 2.0, 0.7))});
+  meshes.push_back({"voxel cross", make_quad_mesh(make_voxel_cross(1))});
+  meshes.push_back({"l-shape", make_quad_mesh(make_l_shape(2))});
+  meshes.push_back({"voxel ring", make_quad_mesh(make_voxel_ring(1))});
+  std::uint64_t state = 20261220;
+  auto next = [&state]() { state = state * 6364136223846793005ull + 1442695040888963407ull; return state >> 33; };
+  std::size_t cases = 0;
+  for (const auto& [name, m] : meshes)
+    for (int trial = 0; trial < 12; ++trial) {
+      const index_t nv = m.topology.num_vertices();
+      const std::size_t want = 2 + next() % std::min<std::uint64_t>(40, nv - 1);
+      std::vector<index_t> set;
+      for (std::size_t i = 0; i < want; ++i) set.push_back(static_cast<index_t>(next() % nv));
+      if (trial % 3 == 0)  // all vertices: the most ties
+        for (index_t v = 0; v < std::min<index_t>(nv, 60); ++v) set.push_back(v);
+      check_same_terminals(select_terminals(m, set), terminals_by_full_runs(m, set),
+                           name + " trial " + std::to_string(trial));
+      ++cases;
+    }
+  BOOST_TEST(cases == 72u);
 }
 
 BOOST_AUTO_TEST_CASE(fewer_than_two_extraordinary_vertices) {

@@ -22,6 +22,7 @@
 #include <quadpart/enumeration/separatrix_coordinates.h>
 
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <algorithm>
 #include <cstdint>
@@ -91,6 +92,14 @@ public:
     for (int i = 0; i < n_; ++i)
       lb_[i] = initial_lower_ ? (*initial_lower_)[i] : 0,
       ub_[i] = initial_upper_ ? std::min((*initial_upper_)[i], c_.length(i)) : c_.length(i), x_[i] = 0;
+    if constexpr (BranchAndBound) {
+      fixed_.assign(n_, 0);
+      unit_.assign(n_, 0);
+      open_sum_ = 0, infeasible_ = 0;
+      if (costs_)
+        for (index_t k = 0; k < n_; ++k)
+          if (representative(k) == k) set_unit(k, unit_value(k), false);
+    }
   }
 
   //! Full search from the root (or from the state left by `replay(path)` at depth path.size()).
@@ -132,27 +141,89 @@ private:
   // --- bounds with trail ------------------------------------------------------------
   bool lower_ub(index_t k, index_t v) {
     if (v >= ub_[k]) return true;
-    trail_.push_back({k, lb_[k], ub_[k]});
+    trail_.emplace_back(Entry::bounds, k, lb_[k], ub_[k], 0);
     ub_[k] = v;
+    bounds_changed(k);
     return lb_[k] <= v;
   }
   bool raise_lb(index_t k, index_t v) {
     if (v <= lb_[k]) return true;
-    trail_.push_back({k, lb_[k], ub_[k]});
+    trail_.emplace_back(Entry::bounds, k, lb_[k], ub_[k], 0);
     lb_[k] = v;
+    bounds_changed(k);
     return v <= ub_[k];
   }
   void fix(index_t i, index_t j) {
-    trail_.push_back({i, lb_[i], ub_[i]});
+    trail_.emplace_back(Entry::bounds, i, lb_[i], ub_[i], 0);
     lb_[i] = ub_[i] = j;
     x_[i] = j;
+    if constexpr (BranchAndBound) {
+      if (!costs_) return;
+      // i leaves the open separatrices: its unit goes; an open opposite becomes single.
+      set_unit(representative(i), 0, true);
+      trail_.emplace_back(Entry::fixed, i, 0, 0, 0);
+      fixed_[i] = 1;
+      const index_t o = c_.opp(i);
+      if (o != null_index && !fixed_[o]) set_unit(o, unit_value(o), true);
+    }
   }
   void restore(std::size_t mark) {
     while (trail_.size() > mark) {
       const Entry& e = trail_.back();
-      lb_[e.var] = e.lb;
-      ub_[e.var] = e.ub;
+      if (e.kind == Entry::bounds) {
+        lb_[e.var] = e.lb;
+        ub_[e.var] = e.ub;
+      } else if (e.kind == Entry::fixed) {
+        fixed_[e.var] = 0;
+      } else {
+        put_unit(e.var, e.old_unit);
+      }
       trail_.pop_back();
+    }
+  }
+
+  // --- incremental lower bound (branch-and-bound) -----------------------------------
+  // cost_lower_bound's sum over the open (not yet fixed) separatrices, kept up to date on
+  // every bound change and fix and undone with the trail: one term ("unit") per open
+  // separatrix without an open opposite, one per open pair, held by its member that comes
+  // first in the search order. A bound is then O(1) per node instead of O(n · length).
+  static constexpr std::int64_t no_completion = std::numeric_limits<std::int64_t>::max();
+  index_t representative(index_t k) const {
+    const index_t o = c_.opp(k);
+    if (o == null_index || fixed_[o]) return k;
+    return position_[k] < position_[o] ? k : o;
+  }
+  //! The term of the unit held by `k` (its representative) under the current bounds.
+  std::int64_t unit_value(index_t k) const {
+    const index_t o = c_.opp(k);
+    if (lb_[k] > ub_[k]) return no_completion;
+    if (o == null_index || fixed_[o]) return costs_->range_min(k, lb_[k], ub_[k]);
+    if (lb_[o] > ub_[o]) return no_completion;
+    const std::int64_t* pk = costs_->prefix_row(k);
+    const index_t len = c_.length(k);
+    std::int64_t best = no_completion;
+    for (index_t xk = lb_[k]; xk <= ub_[k]; ++xk) {
+      const index_t hi = std::min(ub_[o], len - xk);
+      if (hi >= lb_[o]) best = std::min(best, pk[xk] + costs_->range_min(o, lb_[o], hi));
+    }
+    return best;
+  }
+  void put_unit(index_t k, std::int64_t v) {
+    const std::int64_t old = unit_[k];
+    if (old == no_completion) --infeasible_; else open_sum_ -= old;
+    if (v == no_completion) ++infeasible_; else open_sum_ += v;
+    unit_[k] = v;
+  }
+  void set_unit(index_t k, std::int64_t v, bool logged) {
+    if (unit_[k] == v) return;
+    if (logged) trail_.emplace_back(Entry::unit, k, 0, 0, unit_[k]);
+    put_unit(k, v);
+  }
+  void bounds_changed(index_t k) {
+    if constexpr (BranchAndBound) {
+      if (!costs_ || fixed_[k]) return;
+      const index_t r = representative(k);
+      set_unit(r, unit_value(r), true);
     }
   }
 
@@ -260,33 +331,64 @@ private:
     if (stop_) return;
     if (d == cut_) { tasks_->emplace_back(path_.begin(), path_.begin() + d); return; }
     if (d == n_) { leaf(cost); return; }
-    if (BranchAndBound && cost_lower_bound(d, cost) > shared_.best_cost.load(std::memory_order_relaxed)) return;
+    if constexpr (BranchAndBound) {
+      const std::int64_t bound = infeasible_ > 0 ? no_completion : cost + open_sum_;
+      assert(!costs_ || bound == cost_lower_bound(d, cost));  // the incremental sum is the bound
+      if (bound > shared_.best_cost.load(std::memory_order_relaxed)) return;
+    }
     const index_t i = order_[d], lo = lb_[i], hi = ub_[i], len = c_.length(i), o = c_.opp(i);
     const std::int64_t* prefix = costs_ ? costs_->prefix_row(i) : nullptr;
+    // B1 and B2 (`common`) only tighten as j grows (x_opp ≤ length − j, and the crossings
+    // below j): they are applied once for the whole loop, extended at each j, and only
+    // the fix of x_i and the branch are undone per value. The bounds at every node are
+    // those of applying `common(i, j)` afresh, so the search is the same.
+    const std::size_t base = trail_.size();
+    const index_t first = c_.first[i];
+    index_t crossed = 0;  // B2 applied for the crossings 1..crossed
     for (index_t j = lo; j <= hi && !stop_; ++j) {
+      if (j == 0) {
+        // B3; no opposite: x_i = 0 is an inactive particle (extended B3).
+        const std::size_t mark = trail_.size();
+        fix(i, j);
+        if (o != null_index && raise_lb(o, len)) go(d, j, 0, cost + (prefix ? prefix[j] : 0));
+        restore(mark);
+        continue;
+      }
+      if (o != null_index && !lower_ub(o, len - j)) break;  // B1 (doc/thesis_readings.md: upper bound)
+      bool ok = true;
+      for (; crossed + 1 < j && crossed + 1 < len && ok; ++crossed) {  // B2
+        const Junction_crossing& l = c_.junction_left[first + crossed + 1];
+        const Junction_crossing& r = c_.junction_right[first + crossed + 1];
+        ok = (l.separatrix == null_index || lower_ub(l.separatrix, l.phi)) &&
+             (r.separatrix == null_index || lower_ub(r.separatrix, r.phi));
+      }
+      if (!ok || j > ub_[i]) break;  // a crossing of S_i itself bounds x_i below j
       const std::size_t mark = trail_.size();
       fix(i, j);
       const std::int64_t cj = cost + (prefix ? prefix[j] : 0);
-      if (j == 0) {
-        // B3; no opposite: x_i = 0 is an inactive particle (extended B3).
-        if (o != null_index && raise_lb(o, len)) go(d, j, 0, cj);
-      } else if (common(i, j)) {
-        if (j == len) {
-          go(d, j, 0, cj);
-        } else {
-          const int nb = num_branches();
-          for (int b = 1; b <= nb && !stop_; ++b) {
-            const std::size_t m2 = trail_.size();
-            if (branch(i, j, b)) go(d, j, b, cj);
-            restore(m2);
-          }
+      if (j == len) {
+        go(d, j, 0, cj);
+      } else {
+        const int nb = num_branches();
+        for (int b = 1; b <= nb && !stop_; ++b) {
+          const std::size_t m2 = trail_.size();
+          if (branch(i, j, b)) go(d, j, b, cj);
+          restore(m2);
         }
       }
       restore(mark);
     }
+    restore(base);
   }
 
-  struct Entry { index_t var, lb, ub; };
+  struct Entry {
+    enum Kind : std::uint8_t { bounds, fixed, unit };
+    // Built in place (emplace_back): a temporary copied in stalls on store forwarding.
+    Entry(Kind k, index_t v, index_t l, index_t u, std::int64_t o) : kind(k), var(v), lb(l), ub(u), old_unit(o) {}
+    Kind kind;
+    index_t var, lb, ub;
+    std::int64_t old_unit;
+  };
 
   const Separatrix_coordinates& c_;
   const Track_costs* costs_;
@@ -299,6 +401,10 @@ private:
   const std::vector<index_t>* initial_upper_ = nullptr;
   std::vector<index_t> x_, lb_, ub_;
   std::vector<int> position_;  // of each separatrix in order_
+  std::vector<char> fixed_;           // open / fixed (branch-and-bound)
+  std::vector<std::int64_t> unit_;    // per separatrix: the term of the unit it holds, else 0
+  std::int64_t open_sum_ = 0;         // Σ unit_ but the no_completion ones
+  int infeasible_ = 0;                // units without completion
   std::vector<Entry> trail_;
   std::vector<int> path_;
   int cut_ = -1;
