@@ -3,6 +3,10 @@
 // quadpart_occt_check --tessellate FILE OUT: the shape OCCT reads from FILE, every face
 // meshed (BRepMesh) and every edge sampled, as text for doc/render_cad.py ("v x y z",
 // "g face", "f a b c" 0-based, "l a b ..." per edge).
+// quadpart_occt_check --free-edges FILE: one line per edge of the shape OCCT reads from
+// FILE that a single face uses ("edge K face F degenerated 0|1 length L tolerance T: x y z
+// -> x y z", 1-based indices of TopExp::MapShapes, faces in the file's order, i.e. the
+// patch id + 1), to match a failing free-edge check to the B-rep's chains and layout nodes.
 // quadpart_occt_check FILE [MESH [REPORT]]: reads a STEP or IGES file with OpenCASCADE
 // as a CAD system does (no sewing) and prints one JSON object: what the reader made of it
 // (test/fitting/occt_brep_checks.h) and, with MESH, the mesh's bounding-box diagonal,
@@ -106,6 +110,31 @@ void write_tessellation(const TopoDS_Shape& shape, const std::string& path) {
     base += 49;
   }
 }
+void write_free_edges(const TopoDS_Shape& shape) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(shape, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  std::cout.precision(12);
+  for (int k = 1; k <= edge_faces.Extent(); ++k) {
+    TopTools_IndexedMapOfShape distinct;
+    for (TopTools_ListOfShape::Iterator it(edge_faces(k)); it.More(); it.Next()) distinct.Add(it.Value());
+    if (distinct.Extent() != 1) continue;
+    const TopoDS_Edge& e = TopoDS::Edge(edge_faces.FindKey(k));
+    TopoDS_Vertex a, b;
+    TopExp::Vertices(e, a, b);
+    const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
+    double length = 0;
+    if (!BRep_Tool::Degenerated(e)) {
+      double first = 0, last = 0;
+      const Handle(Geom_Curve) c = BRep_Tool::Curve(e, first, last);
+      for (int s = 0; !c.IsNull() && s < 64; ++s) length += c->Value(first + (last - first) * s / 64).Distance(c->Value(first + (last - first) * (s + 1) / 64));
+    }
+    std::cout << "edge " << k << " face " << faces.FindIndex(distinct(1)) << " degenerated " << BRep_Tool::Degenerated(e)
+              << " length " << length << " tolerance " << BRep_Tool::Tolerance(e) << ": " << pa.X() << ' ' << pa.Y() << ' '
+              << pa.Z() << " -> " << pb.X() << ' ' << pb.Y() << ' ' << pb.Z() << "\n";
+  }
+}
 } // namespace
 
 int main(int argc, char** argv) {
@@ -114,6 +143,13 @@ int main(int argc, char** argv) {
     const TopoDS_Shape shape = quadpart_test::read_cad_file(argv[2]);
     if (shape.IsNull()) return 1;
     write_tessellation(shape, argv[3]);
+    return 0;
+  }
+  if (argc == 3 && std::string(argv[1]) == "--free-edges") {
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    const TopoDS_Shape shape = quadpart_test::read_cad_file(argv[2]);
+    if (shape.IsNull()) return 1;
+    write_free_edges(shape);
     return 0;
   }
   if (argc == 3 && std::string(argv[1]) == "--generate") {
