@@ -14,7 +14,7 @@
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/patch_continuity.h>
-#include <quadpart/io/internal/curve_segment.h>
+#include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/io/partition_brep.h>
 #include <quadpart/io/patch_brep.h>
 #include <quadpart/io/write_iges.h>
@@ -639,12 +639,12 @@ void check_partition_brep(const Quad_mesh& m, const Partition_brep& b, const Par
       for (double x : {0.0, 0.3, 0.5}) {
         const double t = e.parameters[q] + x * (e.parameters[q + 1] - e.parameters[q]);
         const Parameter_point a = internal::pcurve_point(e.parameters, e.pcurves[os], t);
-        const Vec3 c = brep_test_de_boor(e.curve.knots, e.curve.control_points, t);
+        const Vec3 c = brep_test_de_boor(e.curve.knots(), e.curve.control_points(), t);
         BOOST_TEST(norm(c - b.surfaces[e.owner].evaluate(a.u, a.v)) <= 1e-12 * diag);
       }
     if (planar) {
       BOOST_TEST(e.gap <= 1e-9 * diag);
-      BOOST_TEST(norm(e.curve.control_points.front() - m.points[e.mesh_vertices.front()]) <= 1e-9 * diag);
+      BOOST_TEST(norm(e.curve.control_points().front() - m.points[e.mesh_vertices.front()]) <= 1e-9 * diag);
     }
   }
   BOOST_TEST(b.faces.size() == fitted.surfaces.size());
@@ -703,28 +703,33 @@ BOOST_AUTO_TEST_CASE(trimmed_partitions_as_one_brep) {
   BOOST_CHECK_THROW(make_partition_brep(box, rb.layout, fitted), Invalid_parameter);
 }
 
-BOOST_AUTO_TEST_CASE(curve_segment_is_the_curve_on_its_range) {
+BOOST_AUTO_TEST_CASE(snapped_piece_is_the_curve_on_its_range) {
   // A clamped cubic with non-uniform knots (a double knot at 4); pieces over ranges that
-  // start and end on knots, between knots and at the ends evaluate like the whole curve.
+  // start and end on knots, between knots and at the ends evaluate like the whole curve;
+  // an end within a rounding slip of a knot is that knot.
   const std::vector<double> knots = {0, 0, 0, 0, 1, 2.5, 4, 4, 5.5, 7, 7, 7, 7};
   std::vector<Vec3> ctrl;
   for (int k = 0; k < 9; ++k) ctrl.push_back({k * 1.0, std::sin(1.3 * k), std::cos(0.7 * k) * k});
+  const Bspline_curve curve(knots, ctrl);
   for (auto range : std::vector<std::pair<double, double>>{{0, 7}, {0.3, 6.2}, {1, 2.5}, {2.2, 2.3}, {4, 7}, {0, 4}, {3.9, 4.1}}) {
-    const auto seg = internal::curve_segment(knots, ctrl, range.first, range.second);
-    BOOST_TEST_REQUIRE(seg.first.size() == seg.second.size() + 4);
-    BOOST_TEST(seg.first.front() == range.first);
-    BOOST_TEST(seg.first.back() == range.second);
-    BOOST_TEST(norm(seg.second.front() - brep_test_de_boor(knots, ctrl, range.first)) <= 1e-13);
-    BOOST_TEST(norm(seg.second.back() - brep_test_de_boor(knots, ctrl, range.second)) <= 1e-13);
+    const Bspline_curve seg = snapped_piece(curve, range.first, range.second);
+    BOOST_TEST_REQUIRE(seg.knots().size() == seg.control_points().size() + 4);
+    BOOST_TEST(seg.knots().front() == range.first);
+    BOOST_TEST(seg.knots().back() == range.second);
+    BOOST_TEST(norm(seg.control_points().front() - brep_test_de_boor(knots, ctrl, range.first)) <= 1e-13);
+    BOOST_TEST(norm(seg.control_points().back() - brep_test_de_boor(knots, ctrl, range.second)) <= 1e-13);
     double err = 0;
     for (int k = 0; k <= 40; ++k) {
       const double x = range.first + (range.second - range.first) * k / 40;
-      err = std::max(err, norm(brep_test_de_boor(seg.first, seg.second, x) - brep_test_de_boor(knots, ctrl, x)));
+      err = std::max(err, norm(brep_test_de_boor(seg.knots(), seg.control_points(), x) - brep_test_de_boor(knots, ctrl, x)));
     }
     BOOST_TEST(err <= 1e-13);
   }
-  BOOST_CHECK_THROW(internal::curve_segment(knots, ctrl, 3, 2), Invalid_parameter);
-  BOOST_CHECK_THROW(internal::curve_segment(knots, ctrl, -1, 2), Invalid_parameter);
+  const Bspline_curve slip = snapped_piece(curve, 2.5 * (1 + 1e-15), 4 * (1 - 2e-16));
+  BOOST_TEST(slip.knots().front() == 2.5);
+  BOOST_TEST(slip.knots().back() == 4.0);
+  BOOST_CHECK_THROW(snapped_piece(curve, 3, 2), Invalid_parameter);
+  BOOST_CHECK_THROW(snapped_piece(curve, -1, 2), Invalid_parameter);
 }
 
 BOOST_AUTO_TEST_CASE(brep_of_a_box) {

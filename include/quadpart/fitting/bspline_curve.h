@@ -181,6 +181,21 @@ private:
   std::vector<Vec3> ctrl_;
 };
 
+//! A knot of `knots` within a relative 1e-12 of `x`, else `x`: a sub-range end that a
+//! rounding slip puts next to a knot would otherwise give two knots one ulp apart, which
+//! CAD readers refuse.
+inline double snap_to_knot(const std::vector<double>& knots, double x) {
+  for (double k : knots)
+    if (std::abs(k - x) <= 1e-12 * std::max(1.0, std::abs(x))) return k;
+  return x;
+}
+
+//! `c.piece(a, b)` with a and b first moved onto a knot of c within a relative 1e-12
+//! (`snap_to_knot`): the edges of a CAD B-rep cut out of patch sides (io/patch_brep.h).
+inline Bspline_curve snapped_piece(const Bspline_curve& c, double a, double b) {
+  return c.piece(snap_to_knot(c.knots(), a), snap_to_knot(c.knots(), b));
+}
+
 //! The curves c_1 … c_r, c_i on [x_{i−1}, x_i], joined into one curve on [x_0, x_r] with a
 //! knot of multiplicity 3 at every x_i inside (C0 there). The joints are the first curve's
 //! end control points (\pre each c_{i+1} starts where c_i ends).

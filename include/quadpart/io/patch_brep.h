@@ -9,12 +9,16 @@
 //!
 //! Geometry (exact, no approximation): an edge's curve is the isoparametric boundary curve
 //! of the surface of the patch on the left of the chain (the one whose faces own its
-//! halfedges; on the mesh boundary the only one) over the chain's parameter range, cut out by knot insertion; a vertex is the
-//! end point of the first edge curve (in chain order) that ends there. Where the surfaces
-//! on the two sides of a chain share their boundary curve (whole shared sides: to ~1e-14
-//! of the diagonal), the other face's boundary is that curve too; where they do not (a
-//! side with T-junctions whose surfaces were fitted independently), a reader sees the gap
-//! as the edge's tolerance.
+//! halfedges; on the mesh boundary the only one) over the chain's parameter range, cut out
+//! by knot insertion (`snapped_piece`, fitting/bspline_curve.h), its parameter the
+//! surface's along that side; a vertex is the end point of the first edge curve (in chain
+//! order) that ends there. Each edge carries a pcurve on each of its faces (io/brep.h): a
+//! chain lies on one side of each patch, an iso-line u = 0, u = u_max, v = 0 or v = v_max
+//! of its surface, so the pcurve is the straight line through the (u, v) of the chain's
+//! grid points (knots at the chain's vertices), exact on the owner, and on the other face
+//! the curve on that surface, which is the edge's curve where the two surfaces share
+//! their boundary curve (fitting/fit_boundary_curves.h). `Brep_edge::gap` measures the
+//! rest (sampled), `Brep::vertex_gap` the vertices'.
 //!
 //! Orientation: every patch grid runs with the mesh's face orientation (grid convention
 //! of layout/patch_layout.h: i × j along the face normal), so a face's loop, listed
@@ -30,7 +34,7 @@
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/point_grid.h>
-#include <quadpart/io/internal/curve_segment.h>
+#include <quadpart/io/brep.h>
 #include <quadpart/layout/layout_graph.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/mesh/safe_scale.h>
@@ -43,61 +47,7 @@
 
 namespace quadpart {
 
-//! A clamped cubic B-spline curve: `knots` has `control_points.size() + 4` entries.
-struct Brep_curve {
-  std::vector<double> knots;
-  std::vector<Vec3> control_points;
-};
-
-//! Edge k is chain k of the layout graph; its curve runs from `start` to `end` (vertex ids).
-struct Brep_edge {
-  index_t start = null_index, end = null_index;
-  Brep_curve curve;
-  index_t patch = null_index;  //!< the patch whose boundary curve it is
-  Side side = Side::u_min;     //!< on that side of it
-};
-
-//! An edge as a face's loop uses it: `forward` when the loop runs from its start to its end.
-struct Brep_oriented_edge {
-  index_t edge = null_index;
-  bool forward = true;
-};
-
-//! Face p is patch p on `surfaces[p]`; `loop` runs counter-clockwise in the surface's
-//! (u, v) from the corner (0, 0). `same_sense`: the surface normal S_u × S_v is the
-//! face's outward (closed shells) or front (open shells) normal.
-struct Brep_face {
-  index_t patch = null_index;
-  bool same_sense = true;
-  std::vector<Brep_oriented_edge> loop;
-};
-
-//! The faces of one mesh component.
-struct Brep_shell {
-  index_t component = null_index;
-  bool closed = false;  //!< the component has no mesh boundary: a solid
-  std::vector<index_t> faces;
-};
-
-struct Patch_brep {
-  std::vector<Vec3> vertices;            //!< vertex k is node k of the layout graph
-  std::vector<index_t> vertex_mesh_vertex;  //!< its mesh vertex
-  std::vector<Brep_edge> edges;
-  std::vector<Brep_face> faces;
-  std::vector<Bspline_surface> surfaces;  //!< the patches' surfaces, clamped (exact conversion)
-  std::vector<Brep_shell> shells;         //!< by component
-  double diagonal = 0;                    //!< bounding-box diagonal of the mesh
-  std::size_t num_closed_shells() const {
-    return static_cast<std::size_t>(std::count_if(shells.begin(), shells.end(), [](const Brep_shell& s) { return s.closed; }));
-  }
-  //! Edges used by one face only: the chains on the mesh boundary, a shell's free edges.
-  std::size_t num_boundary_edges() const {
-    std::vector<int> uses(edges.size(), 0);
-    for (const Brep_face& f : faces)
-      for (const Brep_oriented_edge& o : f.loop) ++uses[o.edge];
-    return static_cast<std::size_t>(std::count(uses.begin(), uses.end(), 1));
-  }
-};
+using Patch_brep = Brep;  //!< the B-rep of io/brep.h, not `trimmed`
 
 namespace internal {
 
@@ -140,45 +90,6 @@ inline double brep_side_parameter(const Bspline_surface& s, const quadpart::Patc
   return k == count ? top : k * top / count;
 }
 
-//! Bounding-box diagonal, its squares taken on points scaled by a power of two
-//! (mesh/safe_scale.h); infinite only beyond the largest double.
-inline double brep_diagonal(const std::vector<Vec3>& points) {
-  if (points.empty()) return 0;
-  Vec3 lo = points.front(), hi = lo;
-  for (const Vec3& p : points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  const double s = safe_scale(points);
-  return norm(hi * s - lo * s) / s;
-}
-
-//! `fraction` of the diagonal `diagonal` as a finite length (the largest double at most;
-//! `fraction` itself for an empty or flat-to-a-point mesh).
-inline double brep_length(double diagonal, double fraction) {
-  if (!(diagonal > 0)) return fraction;
-  return std::min(fraction * diagonal, std::numeric_limits<double>::max());
-}
-
-//! Enclosed volume of the faces of each component (divergence theorem, quads split along
-//! diagonal 0–2, about the component's first vertex to keep the sums small), in the units
-//! of the points scaled by `safe_scale`: its sign tells the orientation.
-inline std::vector<double> component_volumes(const Quad_mesh& m) {
-  const Quad_topology& t = m.topology;
-  const double s = safe_scale(m.points);  // cubes of coordinates: only the signs are used
-  std::vector<double> volume(static_cast<std::size_t>(t.num_components()), 0.0);
-  std::vector<index_t> origin(volume.size(), null_index);
-  for (index_t f = 0; f < t.num_faces(); ++f) {
-    const index_t c = t.face_component(f);
-    if (origin[c] == null_index) origin[c] = t.face_vertex(f, 0);
-    const Vec3 o = m.points[origin[c]] * s;
-    const Vec3 a = m.points[t.face_vertex(f, 0)] * s - o, b = m.points[t.face_vertex(f, 1)] * s - o,
-               c2 = m.points[t.face_vertex(f, 2)] * s - o, d = m.points[t.face_vertex(f, 3)] * s - o;
-    volume[c] += (dot(a, cross(b, c2)) + dot(a, cross(c2, d))) / 6;
-  }
-  return volume;
-}
-
 } // namespace internal
 
 //! The B-rep of `surfaces` fitted to the patches of `layout` (`surfaces[p]` to
@@ -188,12 +99,13 @@ inline std::vector<double> component_volumes(const Quad_mesh& m) {
 //! \throws Invalid_parameter when the counts differ, a grid is not its patch's, or a
 //!         patch corner is no node of the layout graph (a layout quadpart never makes)
 inline Patch_brep make_patch_brep(const Quad_mesh& m, const Patch_layout& layout, const std::vector<Patch_grid>& grids,
-                                  const std::vector<Bspline_surface>& surfaces) {
+                                  const std::vector<Bspline_surface>& surfaces, int samples = 8) {
   const Quad_topology& t = m.topology;
   const std::size_t np = layout.patches.size();
   if (grids.size() != np || surfaces.size() != np)
     throw Invalid_parameter("make_patch_brep: " + std::to_string(np) + " patches but " + std::to_string(grids.size()) +
                             " grids and " + std::to_string(surfaces.size()) + " surfaces");
+  if (samples < 1) throw Invalid_parameter("make_patch_brep: samples must be >= 1");
   const Layout_graph g = compute_layout_graph(t, layout);
   Patch_brep brep;
   brep.diagonal = internal::brep_diagonal(m.points);
@@ -225,63 +137,76 @@ inline Patch_brep make_patch_brep(const Quad_mesh& m, const Patch_layout& layout
       r.push_back({chain, st.side, st.from, st.to, node});
     }
   }
+  // The (u, v) of grid index k on a side of patch p's surface.
+  auto side_point = [&](std::size_t p, Side side, int k) {
+    const Bspline_surface& s = brep.surfaces[p];
+    const double x = internal::brep_side_parameter(s, grids[p], side, k);
+    switch (side) {
+      case Side::u_min: return Parameter_point{0.0, x};
+      case Side::u_max: return Parameter_point{s.u_max(), x};
+      case Side::v_min: return Parameter_point{x, 0.0};
+      default: return Parameter_point{x, s.v_max()};
+    }
+  };
+  // The owner's run gives the edge's direction (increasing parameter), 3D curve and parameters.
   for (std::size_t p = 0; p < np; ++p)
     for (const Run& r : runs[p]) {
       const Layout_chain& c = g.chains[r.chain];
       const index_t owner = c.left_region != null_index ? c.left_region : c.right_region;
-      if (owner != static_cast<index_t>(p)) continue;
+      if (owner != static_cast<index_t>(p) || (c.left_region == c.right_region && r.start_node != c.first_node)) continue;
       if (c.first_node == c.last_node)
         throw Invalid_parameter("make_patch_brep: chain " + std::to_string(r.chain) + " of patch " + std::to_string(p) +
                                 " is closed");
       const Bspline_surface& s = brep.surfaces[p];
-      const bool along_v = r.side == Side::u_min || r.side == Side::u_max;
       const double t0 = internal::brep_side_parameter(s, grids[p], r.side, r.from),
                    t1 = internal::brep_side_parameter(s, grids[p], r.side, r.to);
-      auto seg = internal::curve_segment(along_v ? s.knots_v() : s.knots_u(), s.boundary_control_points(r.side),
-                                         std::min(t0, t1), std::max(t0, t1));
       Brep_edge& e = brep.edges[r.chain];
-      e.curve.knots = std::move(seg.first);
-      e.curve.control_points = std::move(seg.second);
-      e.patch = static_cast<index_t>(p);
+      e.curve = snapped_piece(s.boundary_curve(r.side), std::min(t0, t1), std::max(t0, t1));
+      e.owner = static_cast<index_t>(p);
       e.side = r.side;
+      e.faces = {c.left_region, c.right_region};
       const index_t other = r.start_node == c.first_node ? c.last_node : c.first_node;
       e.start = t0 < t1 ? r.start_node : other;
       e.end = t0 < t1 ? other : r.start_node;
+      const int step = r.to > r.from ? 1 : -1, n = std::abs(r.to - r.from);
+      for (int q = 0; q <= n; ++q) {
+        const int k = t0 < t1 ? r.from + q * step : r.to - q * step;
+        e.parameters.push_back(internal::brep_side_parameter(s, grids[p], r.side, k));
+      }
+      e.parameters.front() = e.curve.domain_min();  // the curve's own ends (snapped to its knots)
+      e.parameters.back() = e.curve.domain_max();
     }
   for (std::size_t k = 0; k < brep.edges.size(); ++k)
-    if (brep.edges[k].patch == null_index)
+    if (brep.edges[k].owner == null_index)
       throw Invalid_parameter("make_patch_brep: chain " + std::to_string(k) + " lies on no patch's boundary");
-
-  brep.vertices.assign(g.num_nodes(), Vec3{});
-  brep.vertex_mesh_vertex = g.node_vertex;
-  std::vector<char> placed(g.num_nodes(), 0);
-  for (const Brep_edge& e : brep.edges) {
-    if (!placed[e.start]) brep.vertices[e.start] = e.curve.control_points.front(), placed[e.start] = 1;
-    if (!placed[e.end]) brep.vertices[e.end] = e.curve.control_points.back(), placed[e.end] = 1;
-  }
-
-  // Shells by component; a component is open when a chain of it lies on the mesh boundary.
-  const std::vector<double> volume = internal::component_volumes(m);
-  std::vector<char> open(volume.size(), 0);
-  for (const Layout_chain& c : g.chains)
-    if (c.left_region == null_index || c.right_region == null_index)
-      open[layout.patches[c.left_region == null_index ? c.right_region : c.left_region].component] = 1;
-  brep.shells.resize(volume.size());
-  for (std::size_t k = 0; k < volume.size(); ++k) {
-    brep.shells[k].component = static_cast<index_t>(k);
-    brep.shells[k].closed = !open[k];
-  }
+  // Pcurves: each run's grid points on its side, from the edge's start to its end; the
+  // face on the chain's left runs from the chain's first node.
   brep.faces.resize(np);
-  for (std::size_t p = 0; p < np; ++p) {
-    Brep_face& f = brep.faces[p];
-    const index_t comp = layout.patches[p].component;
-    f.patch = static_cast<index_t>(p);
-    f.same_sense = open[comp] || volume[comp] >= 0;
-    for (const Run& r : runs[p]) f.loop.push_back({r.chain, brep.edges[r.chain].start == r.start_node});
-    brep.shells[comp].faces.push_back(static_cast<index_t>(p));
+  for (std::size_t p = 0; p < np; ++p)
+    for (const Run& r : runs[p]) {
+      Brep_edge& e = brep.edges[r.chain];
+      const int s = r.start_node == g.chains[r.chain].first_node ? 0 : 1;
+      const bool forward = e.start == r.start_node;
+      const int step = r.to > r.from ? 1 : -1, n = std::abs(r.to - r.from);
+      if (static_cast<std::size_t>(n) + 1 != e.parameters.size())
+        throw Invalid_parameter("make_patch_brep: patch " + std::to_string(p) + " and patch " + std::to_string(e.owner) +
+                                " see chain " + std::to_string(r.chain) + " with different lengths");
+      e.pcurves[s].clear();
+      for (int q = 0; q <= n; ++q) e.pcurves[s].push_back(side_point(p, r.side, forward ? r.from + q * step : r.to - q * step));
+      brep.faces[p].loop.push_back({r.chain, forward, s});
+    }
+  for (std::size_t k = 0; k < brep.edges.size(); ++k) {
+    Brep_edge& e = brep.edges[k];
+    for (index_t h : g.chains[k].halfedges) e.mesh_vertices.push_back(t.origin(h));
+    e.mesh_vertices.push_back(t.target(g.chains[k].halfedges.back()));
+    if (e.start != g.chains[k].first_node) std::reverse(e.mesh_vertices.begin(), e.mesh_vertices.end());
   }
-  brep.shells.erase(std::remove_if(brep.shells.begin(), brep.shells.end(), [](const Brep_shell& s) { return s.faces.empty(); }),
-                    brep.shells.end());
+  internal::place_brep_vertices(brep, g.num_nodes());
+  brep.vertex_mesh_vertex = g.node_vertex;
+  internal::measure_brep_gaps(brep, samples);
+  std::vector<index_t> component(np);
+  for (std::size_t p = 0; p < np; ++p) component[p] = layout.patches[p].component;
+  internal::make_brep_shells(brep, m, component);
   return brep;
 }
 

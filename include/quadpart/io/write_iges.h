@@ -3,8 +3,8 @@
 //! all weights 1, flagged polynomial), one independent entity per patch, or as trimmed
 //! surfaces (entity 144 with 142 and 126, one per bi-monotone partition), in the fixed
 //! 80-column format: Start, Global, Directory Entry, Parameter Data and Terminate
-//! sections. Written atomically (temporary name, then rename). A B-rep (io/patch_brep.h)
-//! is written with the IGES B-rep entities 186/514/510/508/504/502 (see that overload).
+//! sections. Written atomically (temporary name, then rename). A B-rep (io/brep.h) is
+//! written with the IGES B-rep entities 186/514/510/508/504/502 (see that overload).
 #ifndef QUADPART_IO_WRITE_IGES_H
 #define QUADPART_IO_WRITE_IGES_H
 
@@ -37,7 +37,7 @@ struct Iges_options {
   std::string timestamp = "19700101.000000";
   std::string author, organisation;  //!< parameters 21 and 22 (blank when empty)
   std::string file_name = "surfaces.igs";  //!< parameter 4 (the path's file name when written to a path)
-  //! B-rep files (`write_iges(…, const Patch_brep&, …)`): the minimum resolution (Global
+  //! B-rep files (`write_iges(…, const Brep&, …)`): the minimum resolution (Global
   //! parameter 19) as a fraction of the mesh's bounding-box diagonal; a reader takes it as
   //! the tolerance of vertices and edges that meet exactly.
   double brep_resolution = 1e-7;
@@ -216,8 +216,8 @@ inline std::vector<Bspline_surface> iges_export_form(const std::vector<Bspline_s
 }
 
 //! Parameters of an entity 126 for a clamped cubic curve (polynomial, not planar).
-inline std::vector<std::string> iges_entity_126(const Brep_curve& c) {
-  const int n = static_cast<int>(c.control_points.size());
+inline std::vector<std::string> iges_entity_126(const Bspline_curve& c) {
+  const int n = c.num_control_points();
   std::vector<std::string> t;
   auto add = [&](const std::string& v) { t.push_back(v + ","); };
   add("126");
@@ -227,102 +227,19 @@ inline std::vector<std::string> iges_entity_126(const Brep_curve& c) {
   add("0");                    // PROP2: open
   add("1");                    // PROP3: polynomial
   add("0");                    // PROP4: not periodic
-  for (double k : c.knots) add(cad_real(k));
+  for (double k : c.knots()) add(cad_real(k));
   for (int k = 0; k < n; ++k) add("1.");
-  for (const Vec3& p : c.control_points) {
+  for (const Vec3& p : c.control_points()) {
     add(cad_real(p.x));
     add(cad_real(p.y));
     add(cad_real(p.z));
   }
-  add(cad_real(c.knots[3]));
-  add(cad_real(c.knots[static_cast<std::size_t>(n)]));
+  add(cad_real(c.domain_min()));
+  add(cad_real(c.domain_max()));
   add("0.");
   add("0.");
   t.push_back("0.;");
   return t;
-}
-
-//! The B-rep's entities (see the public overload), dependent ones first.
-inline void write_iges_brep(std::ostream& out, const Patch_brep& brep, const Iges_options& options) {
-  if (options.knot_form != Knot_form::clamped)
-    throw Invalid_parameter("write_iges: a B-rep is written with clamped knots only");
-  if (!(options.brep_resolution > 0) || !std::isfinite(options.brep_resolution))
-    throw Invalid_parameter("write_iges: brep_resolution must be a positive number");
-  double max_coord = 0;
-  for (const Bspline_surface& s : brep.surfaces)
-    for (const Vec3& p : s.control_points()) max_coord = std::max({max_coord, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  std::vector<Iges_entity> entities;
-  auto de = [](std::size_t entity) { return std::to_string(2 * entity + 1) + ","; };
-  const std::string dependent = "00010000", independent = "00000000";
-  // 502: every vertex, one list
-  const std::size_t vertex_list = entities.size();
-  {
-    std::vector<std::string> t = {"502,", std::to_string(brep.vertices.size()) + ","};
-    for (const Vec3& p : brep.vertices) {
-      t.push_back(cad_real(p.x) + ",");
-      t.push_back(cad_real(p.y) + ",");
-      t.push_back(cad_real(p.z) + ",");
-    }
-    t.back().back() = ';';
-    entities.push_back({502, 1, dependent, "VERTICES", 0, t});
-  }
-  // 126 per edge, then 504: every edge, one list (start and terminate vertex by index)
-  std::vector<std::size_t> curve(brep.edges.size());
-  for (std::size_t k = 0; k < brep.edges.size(); ++k) {
-    curve[k] = entities.size();
-    entities.push_back({126, 0, dependent, "EDGE", static_cast<int>(k), iges_entity_126(brep.edges[k].curve)});
-  }
-  const std::size_t edge_list = entities.size();
-  {
-    std::vector<std::string> t = {"504,", std::to_string(brep.edges.size()) + ","};
-    for (std::size_t k = 0; k < brep.edges.size(); ++k) {
-      t.push_back(de(curve[k]));
-      t.push_back(de(vertex_list));
-      t.push_back(std::to_string(brep.edges[k].start + 1) + ",");
-      t.push_back(de(vertex_list));
-      t.push_back(std::to_string(brep.edges[k].end + 1) + ",");
-    }
-    t.back().back() = ';';
-    entities.push_back({504, 1, dependent, "EDGES", 0, t});
-  }
-  // 128, 508, 510 per face: the loop counter-clockwise in the surface's (u, v), no
-  // parameter-space curves (a reader projects the edges, isoparametric curves exactly)
-  std::vector<std::size_t> face(brep.faces.size());
-  for (std::size_t k = 0; k < brep.faces.size(); ++k) {
-    const Brep_face& f = brep.faces[k];
-    const int sub = static_cast<int>(f.patch);
-    const std::size_t surface = entities.size();
-    entities.push_back({128, 0, dependent, "SURFACE", sub, iges_entity_128(brep.surfaces[f.patch])});
-    std::vector<std::string> loop = {"508,", std::to_string(f.loop.size()) + ","};
-    for (const Brep_oriented_edge& o : f.loop) {
-      loop.push_back("0,");  // an edge, not a vertex
-      loop.push_back(de(edge_list));
-      loop.push_back(std::to_string(o.edge + 1) + ",");
-      loop.push_back(o.forward ? "1," : "0,");
-      loop.push_back("0,");  // no parameter-space curves
-    }
-    loop.back().back() = ';';
-    const std::size_t loop_entity = entities.size();
-    entities.push_back({508, 1, dependent, "LOOP", sub, loop});
-    face[k] = entities.size();
-    entities.push_back({510, 1, dependent, "PATCH", sub, {"510,", de(surface), "1,", "1,", std::to_string(2 * loop_entity + 1) + ";"}});
-  }
-  // 514 per shell (form 1 closed, 2 open); 186 per closed shell. Roots: solids, open shells.
-  for (const Brep_shell& sh : brep.shells) {
-    std::vector<std::string> t = {"514,", std::to_string(sh.faces.size()) + ","};
-    for (index_t f : sh.faces) {
-      t.push_back(de(face[f]));
-      t.push_back(brep.faces[f].same_sense ? "1," : "0,");
-    }
-    t.back().back() = ';';
-    const std::size_t shell = entities.size();
-    const int sub = static_cast<int>(sh.component);
-    entities.push_back({514, sh.closed ? 1 : 2, sh.closed ? dependent : independent, "SHELL", sub, t});
-    if (sh.closed) entities.push_back({186, 0, independent, "SOLID", sub, {"186,", de(shell), "1,", "0;"}});
-  }
-  const double resolution = internal::brep_length(brep.diagonal, options.brep_resolution);
-  iges_write_file(out, entities, "quadpart: B-rep of bicubic B-spline faces, one shell per component", max_coord,
-                  options, resolution);
 }
 
 //! Parameters of an entity 126 of degree 1 in the plane z = 0 through (u, v) `p` with
@@ -349,8 +266,8 @@ inline std::vector<std::string> iges_entity_126_pcurve(const std::vector<Paramet
   return r;
 }
 
-//! The trimmed B-rep's entities (see the public overload), dependent ones first.
-inline void write_iges_partition_brep(std::ostream& out, const Partition_brep& brep, const Iges_options& options) {
+//! The B-rep's entities (see the public overload), dependent ones first.
+inline void write_iges_brep(std::ostream& out, const Brep& brep, const Iges_options& options) {
   if (options.knot_form != Knot_form::clamped)
     throw Invalid_parameter("write_iges: a B-rep is written with clamped knots only");
   if (!(options.brep_resolution > 0) || !std::isfinite(options.brep_resolution))
@@ -373,7 +290,7 @@ inline void write_iges_partition_brep(std::ostream& out, const Partition_brep& b
   std::vector<std::size_t> curve(brep.edges.size());
   std::vector<std::array<std::size_t, 2>> pcurve(brep.edges.size());
   for (std::size_t k = 0; k < brep.edges.size(); ++k) {
-    const Partition_brep_edge& e = brep.edges[k];
+    const Brep_edge& e = brep.edges[k];
     curve[k] = entities.size();
     entities.push_back({126, 0, dependent, "EDGE", static_cast<int>(k), iges_entity_126(e.curve)});
     for (int s = 0; s < 2; ++s)
@@ -400,8 +317,7 @@ inline void write_iges_partition_brep(std::ostream& out, const Partition_brep& b
     entities.push_back({128, 0, dependent, "SURFACE", sub, iges_entity_128(brep.surfaces[f.patch])});
     std::vector<std::string> loop = {"508,", std::to_string(f.loop.size()) + ","};
     for (const Brep_oriented_edge& o : f.loop) {
-      const Partition_brep_edge& e = brep.edges[o.edge];
-      const int s = e.faces[0] == f.patch ? 0 : 1;
+      const int s = o.pcurve;
       for (const std::string& x : {std::string("0,"), de(edge_list), std::to_string(o.edge + 1) + ",", std::string(o.forward ? "1," : "0,"),
                                    std::string("1,"), std::string("0,"), de(pcurve[o.edge][s])})
         loop.push_back(x);  // an edge, its orientation, one pcurve (not isoparametric)
@@ -424,31 +340,13 @@ inline void write_iges_partition_brep(std::ostream& out, const Partition_brep& b
     entities.push_back({514, sh.closed ? 1 : 2, sh.closed ? dependent : independent, "SHELL", sub, t});
     if (sh.closed) entities.push_back({186, 0, independent, "SOLID", sub, {"186,", de(shell), "1,", "0;"}});
   }
-  iges_write_file(out, entities, "quadpart: B-rep of trimmed bicubic B-spline faces", max_coord, options,
-                  internal::brep_length(brep.diagonal, options.brep_resolution));
+  iges_write_file(out, entities,
+                  brep.trimmed ? "quadpart: B-rep of trimmed bicubic B-spline faces"
+                               : "quadpart: B-rep of bicubic B-spline faces, one shell per component",
+                  max_coord, options, internal::brep_length(brep.diagonal, options.brep_resolution));
 }
 
 } // namespace internal
-
-//! Writes the B-rep `brep` (io/patch_brep.h) to `out` with the IGES B-rep entities: one
-//! vertex list (502) and one edge list (504, each edge its exact curve, entity 126) for
-//! the whole model, per face a surface (128), its loop (508: one edge per chain of its
-//! sides, counter-clockwise in (u, v)) and the face (510, label "PATCH", subscript k);
-//! per component a shell (514, form 1 closed, form 2 open, each face flagged when its
-//! surface normal is not the outward one) and, when closed, a manifold solid (186). The
-//! solids and the open shells are the only independent entities. Global parameter 19
-//! (resolution): `options.brep_resolution` × `brep.diagonal`. Units: mm.
-//! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive resolution
-inline void write_iges(std::ostream& out, const Patch_brep& brep, const Iges_options& options = {}) {
-  internal::write_iges_brep(out, brep, options);
-}
-
-//! Writes the B-rep to `path` atomically; see the stream overload.
-inline void write_iges(const std::string& path, const Patch_brep& brep, Iges_options options = {}) {
-  const std::size_t slash = path.find_last_of('/');
-  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
-  internal::write_file_atomically(path, [&](std::ostream& out) { write_iges(out, brep, options); });
-}
 
 //! Writes the IGES file to `out`: one entity 128 per surface, in order (entity k has
 //! the Directory Entry lines 2k+1, 2k+2 and label "PATCH", subscript k). Units: mm.
@@ -526,18 +424,24 @@ inline void write_iges(const std::string& path, const std::vector<Bspline_surfac
   internal::write_file_atomically(path, [&](std::ostream& out) { write_iges(out, surfaces, trims, options); });
 }
 
-//! Writes the trimmed B-rep of bi-monotone partitions (io/partition_brep.h) to `out` with
-//! the IGES B-rep entities as `write_iges(…, const Patch_brep&)` does, and with
-//! parameter-space curves: per edge its 3D curve (126) and one degree-1 pcurve (126, z = 0,
-//! entity use 05) per face, which the face's loop (508) lists after the edge; faces (510)
-//! labelled "PATCH", subscript k.
+//! Writes the B-rep `brep` (io/brep.h: quad patches from io/patch_brep.h, trimmed
+//! bi-monotone partitions from io/partition_brep.h) to `out` with the IGES B-rep entities:
+//! one vertex list (502) for the whole model; per edge its exact 3D curve (126) and one
+//! degree-1 pcurve (126 in the plane z = 0, entity use 05) per face; one edge list (504);
+//! per face a surface (128), its loop (508: one edge per chain of its boundary,
+//! counter-clockwise in (u, v), each with its pcurve on this face) and the face (510,
+//! label "PATCH", subscript k); per component a shell (514, form 1 closed, form 2 open,
+//! each face flagged when its surface normal is not the outward one) and, when closed, a
+//! manifold solid (186). The solids and the open shells are the only independent
+//! entities. Global parameter 19 (resolution): `options.brep_resolution` × `brep.diagonal`.
+//! Units: mm.
 //! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive resolution
-inline void write_iges(std::ostream& out, const Partition_brep& brep, const Iges_options& options = {}) {
-  internal::write_iges_partition_brep(out, brep, options);
+inline void write_iges(std::ostream& out, const Brep& brep, const Iges_options& options = {}) {
+  internal::write_iges_brep(out, brep, options);
 }
 
-//! Writes the trimmed B-rep to `path` atomically; see the stream overload.
-inline void write_iges(const std::string& path, const Partition_brep& brep, Iges_options options = {}) {
+//! Writes the B-rep to `path` atomically; see the stream overload.
+inline void write_iges(const std::string& path, const Brep& brep, Iges_options options = {}) {
   const std::size_t slash = path.find_last_of('/');
   options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
   internal::write_file_atomically(path, [&](std::ostream& out) { write_iges(out, brep, options); });

@@ -6,10 +6,10 @@
 //! all in one SHELL_BASED_SURFACE_MODEL of a MANIFOLD_SURFACE_SHAPE_REPRESENTATION
 //! attached to a product. Units: mm. Written atomically.
 //!
-//! B-rep (io/patch_brep.h): `write_step(…, const Patch_brep&)` writes the layout's
-//! topology instead: shared VERTEX_POINTs and EDGE_CURVEs, faces bounded by one edge per
-//! chain, a MANIFOLD_SOLID_BREP per closed component and an OPEN_SHELL per component with
-//! boundary (see that overload). The CLI writes this form.
+//! B-rep (io/brep.h): `write_step(…, const Brep&)` writes the layout's topology instead:
+//! shared VERTEX_POINTs and EDGE_CURVEs with a PCURVE on each face, faces bounded by one
+//! edge per chain, a MANIFOLD_SOLID_BREP per closed component and an OPEN_SHELL per
+//! component with boundary (see that overload). The CLI writes this form.
 //!
 //! Trimmed surfaces (bi-monotone partitions, fitting/fit_bimonotone_partitions.h):
 //! `write_step(…, trims)` bounds each ADVANCED_FACE by its trimming polyline instead,
@@ -45,7 +45,7 @@ struct Step_options {
   std::string timestamp = "1970-01-01T00:00:00";
   std::string file_name = "surfaces.step";  //!< the path's file name when written to a path
   std::string product_name = "quadpart_surfaces";
-  //! B-rep files (`write_step(…, const Patch_brep&, …)`): the length uncertainty
+  //! B-rep files (`write_step(…, const Brep&, …)`): the length uncertainty
   //! (UNCERTAINTY_MEASURE_WITH_UNIT) as a fraction of the mesh's bounding-box diagonal; a
   //! reader takes it as the tolerance of vertices and edges that meet exactly.
   double brep_uncertainty = 1e-7;
@@ -266,10 +266,10 @@ inline void write_step_file(std::ostream& out, const std::vector<Bspline_surface
 }
 
 //! A clamped cubic B-spline curve as a B_SPLINE_CURVE_WITH_KNOTS.
-inline int step_curve(Step_data& d, const Brep_curve& c) {
+inline int step_curve(Step_data& d, const Bspline_curve& c) {
   std::string pts = "(";
-  for (const Vec3& p : c.control_points) pts += (pts.size() > 1 ? "," : "") + Step_data::ref(d.point(p));
-  auto k = step_knots(c.knots);
+  for (const Vec3& p : c.control_points()) pts += (pts.size() > 1 ? "," : "") + Step_data::ref(d.point(p));
+  auto k = step_knots(c.knots());
   return d.add("B_SPLINE_CURVE_WITH_KNOTS('',3," + pts + "),.UNSPECIFIED.,.F.,.F.," + k.first + ',' + k.second +
                ",.UNSPECIFIED.)");
 }
@@ -307,67 +307,29 @@ inline void step_shells(Step_data& d, const Step_context& c, const std::vector<B
 }
 
 //! The B-rep file (see the public overload).
-inline void write_step_brep(std::ostream& out, const Patch_brep& brep, const Step_options& options) {
+inline void write_step_brep(std::ostream& out, const Brep& brep, const Step_options& options) {
   if (options.knot_form != Knot_form::clamped)
     throw Invalid_parameter("write_step: a B-rep is written with clamped knots only");
   if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
     throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
   Step_data d(out);
   const double unc = internal::brep_length(brep.diagonal, options.brep_uncertainty);
-  const Step_context c = step_preamble(out, d, options, "quadpart: bicubic B-spline faces sharing their edges, one shell per component",
-                                       unc, "quadpart B-rep");
+  const std::string kind = brep.trimmed ? "partition " : "patch ";
+  const Step_context c =
+      step_preamble(out, d, options,
+                    brep.trimmed ? "quadpart: trimmed bicubic B-spline faces sharing their edges, one shell per component"
+                                 : "quadpart: bicubic B-spline faces sharing their edges, one shell per component",
+                    unc, brep.trimmed ? "quadpart trimmed B-rep" : "quadpart B-rep");
+  const int context_2d = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(2)PARAMETRIC_REPRESENTATION_CONTEXT()"
+                               "REPRESENTATION_CONTEXT('2D SPACE',''))");
+  std::vector<int> surface(brep.faces.size());
+  for (std::size_t k = 0; k < surface.size(); ++k)
+    surface[k] = step_surface(d, brep.surfaces[brep.faces[k].patch], "'" + kind + std::to_string(brep.faces[k].patch) + "'");
   std::vector<int> vertex(brep.vertices.size()), edge(brep.edges.size());
   for (std::size_t k = 0; k < vertex.size(); ++k)
     vertex[k] = d.add("VERTEX_POINT(''," + Step_data::ref(d.point(brep.vertices[k])) + ")");
   for (std::size_t k = 0; k < edge.size(); ++k) {
     const Brep_edge& e = brep.edges[k];
-    const int curve = step_curve(d, e.curve);
-    edge[k] = d.add("EDGE_CURVE('edge " + std::to_string(k) + "'," + Step_data::ref(vertex[e.start]) + ',' +
-                    Step_data::ref(vertex[e.end]) + ',' + Step_data::ref(curve) + ",.T.)");
-  }
-  std::vector<int> face(brep.faces.size());
-  for (std::size_t k = 0; k < face.size(); ++k) {
-    const Brep_face& f = brep.faces[k];
-    const std::string name = "'patch " + std::to_string(f.patch) + "'";
-    const int surface = step_surface(d, brep.surfaces[f.patch], name);
-    // The loop runs counter-clockwise about the face normal: the surface's (u, v) order
-    // when same_sense, reversed otherwise (ISO 10303-42, face_bound).
-    std::string loop = "(";
-    for (std::size_t r = 0; r < f.loop.size(); ++r) {
-      const Brep_oriented_edge& o = f.same_sense ? f.loop[r] : f.loop[f.loop.size() - 1 - r];
-      const bool forward = f.same_sense ? o.forward : !o.forward;
-      loop += (r ? "," : "") + Step_data::ref(d.add("ORIENTED_EDGE('',*,*," + Step_data::ref(edge[o.edge]) + (forward ? ",.T.)" : ",.F.)")));
-    }
-    const int edge_loop = d.add("EDGE_LOOP(''," + loop + "))");
-    const int bound = d.add("FACE_OUTER_BOUND(''," + Step_data::ref(edge_loop) + ",.T.)");
-    face[k] = d.add("ADVANCED_FACE(" + name + ",(" + Step_data::ref(bound) + ")," + Step_data::ref(surface) +
-                    (f.same_sense ? ",.T.)" : ",.F.)"));
-  }
-  step_shells(d, c, brep.shells, face);
-  out << "ENDSEC;\nEND-ISO-10303-21;\n";
-}
-
-//! The trimmed B-rep of bi-monotone partitions (see the public overload).
-inline void write_step_partition_brep(std::ostream& out, const Partition_brep& brep, const Step_options& options) {
-  if (options.knot_form != Knot_form::clamped)
-    throw Invalid_parameter("write_step: a B-rep is written with clamped knots only");
-  if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
-    throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
-  Step_data d(out);
-  const double unc = internal::brep_length(brep.diagonal, options.brep_uncertainty);
-  const Step_context c = step_preamble(out, d, options,
-                                       "quadpart: trimmed bicubic B-spline faces sharing their edges, one shell per component",
-                                       unc, "quadpart trimmed B-rep");
-  const int context_2d = d.add("(GEOMETRIC_REPRESENTATION_CONTEXT(2)PARAMETRIC_REPRESENTATION_CONTEXT()"
-                               "REPRESENTATION_CONTEXT('2D SPACE',''))");
-  std::vector<int> surface(brep.faces.size());
-  for (std::size_t k = 0; k < surface.size(); ++k)
-    surface[k] = step_surface(d, brep.surfaces[brep.faces[k].patch], "'partition " + std::to_string(brep.faces[k].patch) + "'");
-  std::vector<int> vertex(brep.vertices.size()), edge(brep.edges.size());
-  for (std::size_t k = 0; k < vertex.size(); ++k)
-    vertex[k] = d.add("VERTEX_POINT(''," + Step_data::ref(d.point(brep.vertices[k])) + ")");
-  for (std::size_t k = 0; k < edge.size(); ++k) {
-    const Partition_brep_edge& e = brep.edges[k];
     const int curve = step_curve(d, e.curve);
     // Degree-1 pcurves, knots at the chain's vertices (multiplicity 2 at the ends).
     std::string mult = "(", knots = "(";
@@ -394,6 +356,8 @@ inline void write_step_partition_brep(std::ostream& out, const Partition_brep& b
   std::vector<int> face(brep.faces.size());
   for (std::size_t k = 0; k < face.size(); ++k) {
     const Brep_face& f = brep.faces[k];
+    // The loop runs counter-clockwise about the face normal: the surface's (u, v) order
+    // when same_sense, reversed otherwise (ISO 10303-42, face_bound).
     std::string loop = "(";
     for (std::size_t r = 0; r < f.loop.size(); ++r) {
       const Brep_oriented_edge& o = f.same_sense ? f.loop[r] : f.loop[f.loop.size() - 1 - r];
@@ -402,7 +366,7 @@ inline void write_step_partition_brep(std::ostream& out, const Partition_brep& b
     }
     const int edge_loop = d.add("EDGE_LOOP(''," + loop + "))");
     const int bound = d.add("FACE_OUTER_BOUND(''," + Step_data::ref(edge_loop) + ",.T.)");
-    face[k] = d.add("ADVANCED_FACE('partition " + std::to_string(f.patch) + "',(" + Step_data::ref(bound) + ")," +
+    face[k] = d.add("ADVANCED_FACE('" + kind + std::to_string(f.patch) + "',(" + Step_data::ref(bound) + ")," +
                     Step_data::ref(surface[k]) + (f.same_sense ? ",.T.)" : ",.F.)"));
   }
   step_shells(d, c, brep.shells, face);
@@ -448,42 +412,26 @@ inline void write_step(const std::string& path, const std::vector<Bspline_surfac
   internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, surfaces, trims, options); });
 }
 
-//! Writes the B-rep `brep` (io/patch_brep.h) to `out` as STEP AP214: each vertex a
-//! VERTEX_POINT, each edge one EDGE_CURVE (its exact B-spline curve) that the faces on
-//! both sides use as ORIENTED_EDGEs, each face an ADVANCED_FACE named 'patch k' on its
-//! B_SPLINE_SURFACE_WITH_KNOTS whose outer bound lists one oriented edge per chain of
-//! its sides (same_sense: the surface normal is the outward one); each closed shell a
-//! CLOSED_SHELL in a MANIFOLD_SOLID_BREP (ADVANCED_BREP_SHAPE_REPRESENTATION), each open
-//! one an OPEN_SHELL of a SHELL_BASED_SURFACE_MODEL (MANIFOLD_SURFACE_SHAPE_REPRESENTATION).
-//! Length uncertainty: `options.brep_uncertainty` × `brep.diagonal`.
+//! Writes the B-rep `brep` (io/brep.h: quad patches from io/patch_brep.h, trimmed
+//! bi-monotone partitions from io/partition_brep.h) to `out` as STEP AP214: each vertex a
+//! VERTEX_POINT; each edge an EDGE_CURVE on a SURFACE_CURVE whose 3D curve is the edge's
+//! B_SPLINE_CURVE_WITH_KNOTS and whose associated geometry is one PCURVE per face (a
+//! degree-1 B_SPLINE_CURVE_WITH_KNOTS in the face surface's (u, v), in a
+//! DEFINITIONAL_REPRESENTATION); each face an ADVANCED_FACE named 'patch k' (or
+//! 'partition k' when `brep.trimmed`) on its B_SPLINE_SURFACE_WITH_KNOTS, bounded by one
+//! oriented edge per chain of its boundary (same_sense: the surface normal is the outward
+//! one); each closed shell a CLOSED_SHELL in a MANIFOLD_SOLID_BREP
+//! (ADVANCED_BREP_SHAPE_REPRESENTATION), each open one an OPEN_SHELL of a
+//! SHELL_BASED_SURFACE_MODEL (MANIFOLD_SURFACE_SHAPE_REPRESENTATION). Length uncertainty:
+//! `options.brep_uncertainty` × `brep.diagonal` (edges whose faces' surfaces do not meet
+//! that closely get their gap, `Brep_edge::gap`, as tolerance in a reader).
 //! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive uncertainty
-inline void write_step(std::ostream& out, const Patch_brep& brep, const Step_options& options = {}) {
+inline void write_step(std::ostream& out, const Brep& brep, const Step_options& options = {}) {
   internal::write_step_brep(out, brep, options);
 }
 
 //! Writes the B-rep to `path` atomically; see the stream overload.
-inline void write_step(const std::string& path, const Patch_brep& brep, Step_options options = {}) {
-  const std::size_t slash = path.find_last_of('/');
-  options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
-  internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, brep, options); });
-}
-
-//! Writes the trimmed B-rep of bi-monotone partitions (io/partition_brep.h) to `out` as
-//! STEP AP214: each vertex a VERTEX_POINT; each edge an EDGE_CURVE on a SURFACE_CURVE
-//! whose 3D curve is the edge's B_SPLINE_CURVE_WITH_KNOTS and whose associated geometry
-//! is one PCURVE per face (a degree-1 B_SPLINE_CURVE_WITH_KNOTS in the face surface's
-//! (u, v), in a DEFINITIONAL_REPRESENTATION); each face an ADVANCED_FACE named
-//! 'partition k' on its B_SPLINE_SURFACE_WITH_KNOTS bounded by one oriented edge per
-//! chain; shells as `write_step(…, const Patch_brep&)`. Length uncertainty:
-//! `options.brep_uncertainty` × `brep.diagonal` (edges whose faces' surfaces do not meet
-//! that closely get their gap, `Partition_brep_edge::gap`, as tolerance in a reader).
-//! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive uncertainty
-inline void write_step(std::ostream& out, const Partition_brep& brep, const Step_options& options = {}) {
-  internal::write_step_partition_brep(out, brep, options);
-}
-
-//! Writes the trimmed B-rep to `path` atomically; see the stream overload.
-inline void write_step(const std::string& path, const Partition_brep& brep, Step_options options = {}) {
+inline void write_step(const std::string& path, const Brep& brep, Step_options options = {}) {
   const std::size_t slash = path.find_last_of('/');
   options.file_name = slash == std::string::npos ? path : path.substr(slash + 1);
   internal::write_file_atomically(path, [&](std::ostream& out) { write_step(out, brep, options); });
