@@ -240,12 +240,17 @@ int run_partition_command(const std::string& path, const std::string& pipeline,
     // fit.rms / fit.max: the union of both directions (doc/command_line.md).
     ordered_json f = fit_json(fitted, method);
     // The B-rep of surfaces.step / surfaces.igs (io/patch_brep.h).
+    const double d = brep.diagonal > 0 ? brep.diagonal : 1;
     f["brep"] = {{"vertices", brep.vertices.size()},
                  {"edges", brep.edges.size()},
                  {"faces", brep.faces.size()},
                  {"closed_shells", brep.num_closed_shells()},
                  {"open_shells", brep.shells.size() - brep.num_closed_shells()},
-                 {"boundary_edges", brep.num_boundary_edges()}};
+                 {"boundary_edges", brep.num_boundary_edges()},
+                 {"max_edge_gap", brep.max_edge_gap()},  // added 2026-12-20 (pcurves, issue 17)
+                 {"max_edge_gap_relative", brep.max_edge_gap() / d},
+                 {"max_vertex_gap", brep.max_vertex_gap()},
+                 {"max_vertex_gap_relative", brep.max_vertex_gap() / d}};
     report["fit"] = f;
   }
   report["stages"] = r.stages;

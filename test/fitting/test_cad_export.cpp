@@ -30,6 +30,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -39,6 +40,9 @@
 
 #include <BRep_Tool.hxx>
 #include <Geom2d_Curve.hxx>
+#include <Geom_Curve.hxx>
+#include <gp_Pnt2d.hxx>
+#include <TopLoc_Location.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -207,6 +211,44 @@ Brep_test_case brep_test_pf(const std::string& file, Fit_method method) {
   return brep_test_fit(file + " pf", std::move(m), std::move(r.layout), method);
 }
 
+// Every edge of a quad-patch B-rep carries a pcurve on each of its faces, straight (a
+// patch side is an iso-line), which each loop use names; on the owner its image is the
+// edge's 3D curve to 1e-12 of the diagonal, on the other face to the surfaces' gap there
+// (1e-12 of the diagonal where they share their boundary curves).
+void check_brep_pcurves(const Brep_test_case& c) {
+  const Patch_brep& b = c.brep;
+  const double diag = b.diagonal;
+  for (const Brep_face& f : b.faces)
+    for (const Brep_oriented_edge& o : f.loop) BOOST_TEST(b.edges[o.edge].faces[o.pcurve] == f.patch);
+  double owner_error = 0, other_error = 0;
+  for (const Brep_edge& e : b.edges) {
+    BOOST_TEST_REQUIRE(e.parameters.size() == e.mesh_vertices.size());
+    for (int s = 0; s < 2; ++s) {
+      if (e.faces[s] == null_index) {
+        BOOST_TEST(e.pcurves[s].empty());
+        continue;
+      }
+      BOOST_TEST_REQUIRE(e.pcurves[s].size() == e.parameters.size());
+      const bool u_fixed = e.pcurves[s].front().u == e.pcurves[s].back().u;
+      for (const Parameter_point& q : e.pcurves[s])
+        BOOST_TEST((u_fixed ? q.u == e.pcurves[s].front().u : q.v == e.pcurves[s].front().v));
+      const Bspline_surface& S = b.surfaces[e.faces[s]];
+      for (std::size_t q = 0; q + 1 < e.parameters.size(); ++q)
+        for (double x : {0.0, 0.25, 0.5, 0.75}) {
+          const double t = e.parameters[q] + x * (e.parameters[q + 1] - e.parameters[q]);
+          const Parameter_point a = internal::pcurve_point(e.parameters, e.pcurves[s], t);
+          const double d = norm(brep_test_de_boor(e.curve.knots(), e.curve.control_points(), t) - S.evaluate(a.u, a.v));
+          (e.faces[s] == e.owner ? owner_error : other_error) = std::max(e.faces[s] == e.owner ? owner_error : other_error, d);
+        }
+    }
+  }
+  BOOST_TEST_MESSAGE(c.name << ": pcurve image vs 3D curve / diag: owner " << owner_error / diag << ", other " << other_error / diag
+                            << ", G0 max / diag " << c.continuity.g0.max / diag);
+  BOOST_TEST(owner_error <= 1e-12 * diag);
+  BOOST_TEST(other_error <= std::max(1e-12 * diag, 1.01 * c.continuity.g0.max));
+  BOOST_TEST(b.max_edge_gap() <= std::max(1e-12 * diag, 1.01 * c.continuity.g0.max));
+}
+
 // Topology of the B-rep against the layout: every loop closed and listing one edge per
 // chain of the patch's boundary (4 plus the T-junctions and boundary ends on its sides),
 // every edge used by two faces in opposite directions seen from outside (once on the mesh
@@ -246,6 +288,7 @@ void check_brep_topology(const Brep_test_case& c) {
       if (!on_mesh_boundary) BOOST_TEST(forward[k] == 1);
     }
     BOOST_TEST(b.num_boundary_edges() == boundary);
+    check_brep_pcurves(c);
     BOOST_TEST(b.shells.size() == static_cast<std::size_t>(t.num_components()));
     for (const Brep_shell& sh : b.shells) {
       std::set<index_t> vertices, edges;
@@ -371,6 +414,33 @@ void check_trims(const TopoDS_Shape& shape, const Partition_surfaces& r, const B
 }
 
 
+// The largest distance between S_f(pcurve(t)) and C(t) over the edges of every face f of
+// `shape` (BRep_Tool::CurveOnSurface, 9 samples each; infinite where one is missing or an
+// edge is degenerated: the B-rep has none).
+double brep_test_occt_pcurve_error(const TopoDS_Shape& shape) {
+  double worst = 0;
+  for (TopExp_Explorer fx(shape, TopAbs_FACE); fx.More(); fx.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(fx.Current());
+    TopLoc_Location loc;
+    const Handle(Geom_Surface) surface = BRep_Tool::Surface(face, loc);
+    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& edge = TopoDS::Edge(ex.Current());
+      double f = 0, l = 0, f3 = 0, l3 = 0;
+      const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(edge, face, f, l);
+      TopLoc_Location eloc;
+      const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, eloc, f3, l3);
+      if (BRep_Tool::Degenerated(edge) || pcurve.IsNull() || curve.IsNull() || !loc.IsIdentity() || !eloc.IsIdentity())
+        return std::numeric_limits<double>::infinity();
+      for (int q = 0; q <= 8; ++q) {
+        const double t = f + (l - f) * q / 8;
+        const gp_Pnt2d uv = pcurve->Value(t);
+        worst = std::max(worst, surface->Value(uv.X(), uv.Y()).Distance(curve->Value(t)));
+      }
+    }
+  }
+  return worst;
+}
+
 // `c`'s B-rep written as STEP and IGES and read back without sewing; `strict_tolerance`
 // requires edge and vertex tolerances <= 1e-7 of the diagonal, otherwise they may reach
 // the G0 gap of the fit (sides with T-junctions whose surfaces were fitted apart).
@@ -401,6 +471,11 @@ void check_brep_read_back(const Brep_test_case& c, bool strict_tolerance) {
       BOOST_TEST(s.free_wires == static_cast<int>(c.boundary_loops));
       const double tolerance = std::max(s.max_edge_tolerance, s.max_vertex_tolerance);
       BOOST_TEST(tolerance <= (strict_tolerance ? 1e-7 * diag : std::max(1e-7 * diag, 1.01 * c.continuity.g0.max)));
+      // every edge has a curve on each of its faces whose image is the edge's 3D curve:
+      // the file's exact pcurves (a reader's projection misses by far more)
+      const double pcurve_error = brep_test_occt_pcurve_error(read_cad_file(output("brep_" + file + ext)));
+      BOOST_TEST_MESSAGE(c.name << ext << ": OCCT pcurve image vs 3D curve / diag " << pcurve_error / diag);
+      BOOST_TEST(pcurve_error <= (strict_tolerance ? 1e-12 * diag : std::max(1e-12 * diag, 1.01 * c.continuity.g0.max)));
       if (open == 0) {
         // the reader's solids enclose what our surfaces enclose, with outward normals; where
         // surfaces leave gaps (T-junction sides fitted apart) that volume depends on the
@@ -775,8 +850,17 @@ BOOST_AUTO_TEST_CASE(brep_of_a_box) {
     for (std::string line; std::getline(lines, line);)
       if (line.find("=ADVANCED_FACE(") != std::string::npos) reversed_faces += line.rfind(",.F.);") == line.size() - 6 ? 1 : 0;
     BOOST_TEST(reversed_faces == (inward ? 6u : 0u));
-    // the length uncertainty is 1e-7 of the diagonal
-    BOOST_TEST(st.find("LENGTH_MEASURE(" + internal::cad_real(1e-7 * c.brep.diagonal) + ")") != std::string::npos);
+    // the length uncertainty is the measured gap (the surfaces share their sides: rounding),
+    // at least 1e-12 and at most 1e-7 of the diagonal
+    const double gap = std::max(c.brep.max_edge_gap(), c.brep.max_vertex_gap());
+    BOOST_TEST(gap <= 1e-12 * c.brep.diagonal);
+    BOOST_TEST(st.find("LENGTH_MEASURE(" + internal::cad_real(1e-12 * c.brep.diagonal) + ")") != std::string::npos);
+    BOOST_TEST(internal::brep_uncertainty(c.brep, 1e-7) == 1e-12 * c.brep.diagonal);
+    Patch_brep wide = c.brep;
+    wide.edges[0].gap = 1e-3 * c.brep.diagonal;
+    BOOST_TEST(internal::brep_uncertainty(wide, 1e-7) == 1e-7 * c.brep.diagonal);
+    wide.edges[0].gap = 1e-9 * c.brep.diagonal;
+    BOOST_TEST(internal::brep_uncertainty(wide, 1e-7) == 1e-9 * c.brep.diagonal);
     // same input, same bytes
     std::ostringstream again;
     write_step(again, make_patch_brep(c.mesh, c.layout, c.fitted));
@@ -873,6 +957,43 @@ BOOST_AUTO_TEST_CASE(opencascade_reads_brep_open_shells) {
     BOOST_TEST(m.brep.shells.size() == 2u);
     check_brep_read_back(m, m.layout.t_junctions == 0);
   }
+#endif
+}
+
+BOOST_AUTO_TEST_CASE(brep_with_a_folded_corner) {
+  // A surface folded at a corner (S_u = -S_v there, as the interpolant of a thin patch
+  // of neptune is): a reader that projects the edges onto it misses the corner and adds
+  // a degenerated edge; with the file's exact pcurves the shell stays closed and valid.
+  // The box's patch 0 gets its corner control point P_10 moved to P_00 - (t_u / t_v)
+  // (P_01 - P_00) (t: the first knot spans), and so does the neighbour that shares it.
+  const Brep_test_case c = brep_test_mcg("box", make_subdivided_box(4, Vec3(2, 2, 2)), Fit_method::approximate);
+  std::vector<Bspline_surface> surfaces;
+  for (const Bspline_surface& x : c.fitted.surfaces) surfaces.push_back(x.to_clamped());
+  Bspline_surface& s0 = surfaces[0];
+  const int nu = s0.num_control_points_u();
+  std::vector<Vec3> p0 = s0.control_points();
+  const Vec3 corner = p0[0], old = p0[1], along_v = p0[static_cast<std::size_t>(nu)];
+  const Vec3 folded = corner - (s0.knots_u()[4] / s0.knots_v()[4]) * (along_v - corner);
+  std::size_t moved = 0;
+  for (Bspline_surface& x : surfaces) {
+    std::vector<Vec3> p = x.control_points();
+    for (Vec3& q : p)
+      if (norm(q - old) <= 1e-12 * c.brep.diagonal) q = folded, ++moved;
+    x = Bspline_surface(x.knots_u(), x.knots_v(), std::move(p));
+  }
+  BOOST_TEST_REQUIRE(moved == 2u);
+  const Surface_derivatives d = surfaces[0].derivatives(0, 0);
+  BOOST_TEST(norm(d.Su + d.Sv) <= 1e-12 * norm(d.Su));
+  BOOST_TEST(norm(d.Su) > 0);
+  Brep_test_case f = c;
+  f.name = "box with a folded corner";
+  f.fitted.surfaces = surfaces;
+  f.brep = make_patch_brep(f.mesh, f.layout, f.fitted.grids, surfaces);
+  f.continuity = measure_patch_continuity(f.mesh, f.layout, f.fitted.grids, surfaces);
+  check_brep_topology(f);
+  BOOST_TEST(f.brep.max_edge_gap() <= 1e-12 * f.brep.diagonal);
+#ifdef QUADPART_HAVE_OCCT
+  check_brep_read_back(f, true);
 #endif
 }
 

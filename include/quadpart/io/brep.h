@@ -196,6 +196,15 @@ inline std::vector<double> component_volumes(const Quad_mesh& m) {
 }
 
 
+//! The length uncertainty a B-rep file states (STEP UNCERTAINTY_MEASURE_WITH_UNIT, IGES
+//! Global parameter 19): the largest measured gap of its edges and vertices, at least
+//! 1e-12 of the diagonal (the rounding of evaluating curves and surfaces) and at most
+//! `fraction` of it (a larger gap a reader widens the edge's tolerance to).
+inline double brep_uncertainty(const Brep& brep, double fraction) {
+  const double gap = std::max(brep.max_edge_gap(), brep.max_vertex_gap());
+  return std::min(brep_length(brep.diagonal, fraction), std::max(gap, brep_length(brep.diagonal, std::min(1e-12, fraction))));
+}
+
 //! Shells by component (`component[p]`: face p's), closed unless an edge of the component
 //! has one face only; each face on a closed component whose faces point inwards (negative
 //! enclosed volume) flagged reversed (`same_sense` false), so that solids have outward

@@ -37,9 +37,9 @@ struct Iges_options {
   std::string timestamp = "19700101.000000";
   std::string author, organisation;  //!< parameters 21 and 22 (blank when empty)
   std::string file_name = "surfaces.igs";  //!< parameter 4 (the path's file name when written to a path)
-  //! B-rep files (`write_iges(…, const Brep&, …)`): the minimum resolution (Global
-  //! parameter 19) as a fraction of the mesh's bounding-box diagonal; a reader takes it as
-  //! the tolerance of vertices and edges that meet exactly.
+  //! B-rep files (`write_iges(…, const Brep&, …)`): the largest minimum resolution (Global
+  //! parameter 19) as a fraction of the mesh's bounding-box diagonal; the file states the
+  //! B-rep's measured gap up to it (`internal::brep_uncertainty`).
   double brep_resolution = 1e-7;
 };
 
@@ -343,7 +343,7 @@ inline void write_iges_brep(std::ostream& out, const Brep& brep, const Iges_opti
   iges_write_file(out, entities,
                   brep.trimmed ? "quadpart: B-rep of trimmed bicubic B-spline faces"
                                : "quadpart: B-rep of bicubic B-spline faces, one shell per component",
-                  max_coord, options, internal::brep_length(brep.diagonal, options.brep_resolution));
+                  max_coord, options, internal::brep_uncertainty(brep, options.brep_resolution));
 }
 
 } // namespace internal
@@ -433,7 +433,8 @@ inline void write_iges(const std::string& path, const std::vector<Bspline_surfac
 //! label "PATCH", subscript k); per component a shell (514, form 1 closed, form 2 open,
 //! each face flagged when its surface normal is not the outward one) and, when closed, a
 //! manifold solid (186). The solids and the open shells are the only independent
-//! entities. Global parameter 19 (resolution): `options.brep_resolution` × `brep.diagonal`.
+//! entities. Global parameter 19 (resolution): the largest measured gap, at least 1e-12 and
+//! at most `options.brep_resolution` of `brep.diagonal`.
 //! Units: mm.
 //! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive resolution
 inline void write_iges(std::ostream& out, const Brep& brep, const Iges_options& options = {}) {

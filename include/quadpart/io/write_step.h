@@ -45,9 +45,9 @@ struct Step_options {
   std::string timestamp = "1970-01-01T00:00:00";
   std::string file_name = "surfaces.step";  //!< the path's file name when written to a path
   std::string product_name = "quadpart_surfaces";
-  //! B-rep files (`write_step(…, const Brep&, …)`): the length uncertainty
-  //! (UNCERTAINTY_MEASURE_WITH_UNIT) as a fraction of the mesh's bounding-box diagonal; a
-  //! reader takes it as the tolerance of vertices and edges that meet exactly.
+  //! B-rep files (`write_step(…, const Brep&, …)`): the largest length uncertainty
+  //! (UNCERTAINTY_MEASURE_WITH_UNIT) as a fraction of the mesh's bounding-box diagonal;
+  //! the file states the B-rep's measured gap up to it (`internal::brep_uncertainty`).
   double brep_uncertainty = 1e-7;
 };
 
@@ -313,7 +313,7 @@ inline void write_step_brep(std::ostream& out, const Brep& brep, const Step_opti
   if (!(options.brep_uncertainty > 0) || !std::isfinite(options.brep_uncertainty))
     throw Invalid_parameter("write_step: brep_uncertainty must be a positive number");
   Step_data d(out);
-  const double unc = internal::brep_length(brep.diagonal, options.brep_uncertainty);
+  const double unc = internal::brep_uncertainty(brep, options.brep_uncertainty);
   const std::string kind = brep.trimmed ? "partition " : "patch ";
   const Step_context c =
       step_preamble(out, d, options,
@@ -423,8 +423,9 @@ inline void write_step(const std::string& path, const std::vector<Bspline_surfac
 //! one); each closed shell a CLOSED_SHELL in a MANIFOLD_SOLID_BREP
 //! (ADVANCED_BREP_SHAPE_REPRESENTATION), each open one an OPEN_SHELL of a
 //! SHELL_BASED_SURFACE_MODEL (MANIFOLD_SURFACE_SHAPE_REPRESENTATION). Length uncertainty:
-//! `options.brep_uncertainty` × `brep.diagonal` (edges whose faces' surfaces do not meet
-//! that closely get their gap, `Brep_edge::gap`, as tolerance in a reader).
+//! the largest measured gap (`Brep_edge::gap`, `Brep::vertex_gap`), at least 1e-12 and at
+//! most `options.brep_uncertainty` of `brep.diagonal` (edges whose faces' surfaces do not
+//! meet that closely get their gap as tolerance in a reader).
 //! \throws Invalid_parameter for `Knot_form::uniform` or a non-positive uncertainty
 inline void write_step(std::ostream& out, const Brep& brep, const Step_options& options = {}) {
   internal::write_step_brep(out, brep, options);
