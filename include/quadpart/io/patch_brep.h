@@ -94,10 +94,12 @@ inline double brep_side_parameter(const Bspline_surface& s, const quadpart::Patc
 
 //! The B-rep of `surfaces` fitted to the patches of `layout` (`surfaces[p]` to
 //! `grids[p]`, the grid of `layout.patches[p]`, as `fit_bspline_patches` returns them).
+//! `samples` ≥ 1 gap samples per mesh edge (`Brep_edge::gap`, `Brep::vertex_gap`).
 //! Deterministic: ids follow the layout graph's nodes and chains, faces the patches,
 //! shells the components.
-//! \throws Invalid_parameter when the counts differ, a grid is not its patch's, or a
-//!         patch corner is no node of the layout graph (a layout quadpart never makes)
+//! \throws Invalid_parameter when the counts differ, a grid is not its patch's, a patch
+//!         corner is no node of the layout graph (a layout quadpart never makes) or
+//!         `samples` < 1
 inline Patch_brep make_patch_brep(const Quad_mesh& m, const Patch_layout& layout, const std::vector<Patch_grid>& grids,
                                   const std::vector<Bspline_surface>& surfaces, int samples = 8) {
   const Quad_topology& t = m.topology;

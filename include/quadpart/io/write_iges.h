@@ -243,7 +243,7 @@ inline std::vector<std::string> iges_entity_126(const Bspline_curve& c) {
 }
 
 //! Parameters of an entity 126 of degree 1 in the plane z = 0 through (u, v) `p` with
-//! knots `t` (multiplicity 2 at the ends): a pcurve of io/partition_brep.h.
+//! knots `t` (multiplicity 2 at the ends): a pcurve of io/brep.h.
 inline std::vector<std::string> iges_entity_126_pcurve(const std::vector<Parameter_point>& p, const std::vector<double>& t) {
   const int n = static_cast<int>(p.size()) - 1;
   std::vector<std::string> r;
