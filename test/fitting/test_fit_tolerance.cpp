@@ -8,6 +8,7 @@
 #include "fitting/fitting_fixtures.h"
 
 #include <quadpart/exceptions.h>
+#include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/fit_bspline_patches.h>
 #include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/mesh/generators.h>
@@ -57,15 +58,23 @@ Fit_options ft_options(double tolerance) {
   return o;
 }
 
-// The largest distance of a data point of patch p to its surface point at the point's
-// grid parameter, recomputed.
-double ft_patch_deviation(const Quad_mesh& m, const Patch_surfaces& s, std::size_t p) {
+// The criterion of the fit recomputed: the surface of patch p sampled where the deviation
+// samples it (grid points, edge midpoints, face centres: half-grid parameters), a grid
+// point's sample against its vertex, the others against the triangulated mesh.
+double ft_sample_error(const Quad_mesh& m, const internal::Mesh_distance& to_mesh, const Patch_grid& g,
+                       const Bspline_surface& f, int I, int J) {
+  const Vec3 x = f.evaluate(I == 2 * g.a ? f.u_max() : I * f.u_max() / (2 * g.a),
+                            J == 2 * g.b ? f.v_max() : J * f.v_max() / (2 * g.b));
+  if (I % 2 == 0 && J % 2 == 0) return norm(x - m.points[g.vertex(I / 2, J / 2)]);
+  return to_mesh(x);
+}
+
+double ft_patch_deviation(const Quad_mesh& m, const internal::Mesh_distance& to_mesh, const Patch_surfaces& s,
+                          std::size_t p) {
   const Patch_grid& g = s.grids[p];
-  const Bspline_surface& f = s.surfaces[p];
   double worst = 0;
-  for (int j = 0; j <= g.b; ++j)
-    for (int i = 0; i <= g.a; ++i)
-      worst = std::max(worst, norm(f.evaluate(i * f.u_max() / g.a, j * f.v_max() / g.b) - m.points[g.vertex(i, j)]));
+  for (int J = 0; J <= 2 * g.b; ++J)
+    for (int I = 0; I <= 2 * g.a; ++I) worst = std::max(worst, ft_sample_error(m, to_mesh, g, s.surfaces[p], I, J));
   return worst;
 }
 
@@ -88,45 +97,93 @@ BOOST_AUTO_TEST_CASE(every_patch_meets_the_tolerance_or_reaches_its_data) {
       BOOST_TEST_CONTEXT(c.name << ", T " << T) {
         const Patch_surfaces s = fit_bspline_patches(c.mesh, c.layout, ft_options(T));
         const double diag = quadpart_test::diagonal(c.mesh.points);
+        const internal::Mesh_distance to_mesh(c.mesh, Quad_split::both_diagonals);
+        const Deviation_report dev = compute_deviation(c.mesh, s.grids, s.surfaces);
         BOOST_TEST(s.tolerance.used);
         BOOST_TEST(s.tolerance.asked == T);
         double reached = 0;
         std::size_t above = 0;
         for (std::size_t p = 0; p < s.surfaces.size(); ++p) {
-          const double d = ft_patch_deviation(c.mesh, s, p);
-          reached = std::max(reached, d / diag);
-          BOOST_TEST(s.tolerance.patch_deviation[p] == d / diag, boost::test_tools::tolerance(1e-12));
-          if (d <= T * diag) continue;
+          // The fit's own value bounds the recomputed one and equals it above the tolerance
+          // (below it, a sample within T of a point of the mesh is not measured further).
+          const double d = ft_patch_deviation(c.mesh, to_mesh, s, p), own = s.tolerance.patch_deviation[p];
+          reached = std::max(reached, own);
+          if (own > T) BOOST_TEST(own == d / diag, boost::test_tools::tolerance(1e-12));
+          else BOOST_TEST(d / diag <= T * (1 + 1e-12));
+          // ... and it bounds what the deviation measures (both directions, fit.max).
+          BOOST_TEST(dev.patches[p].both.max <= std::max(own, T) * diag * (1 + 1e-9));
+          if (own <= T) continue;
           ++above;
-          // Reached its data: around every interior data point above the tolerance, the
-          // surface's spans are at most two grid spacings long in u and in v.
+          // Reached its data: around every interior sample above the tolerance, the
+          // surface's spans are at most one grid spacing long in u and in v.
           const Patch_grid& g = s.grids[p];
           const Bspline_surface& f = s.surfaces[p];
-          for (int j = 1; j < g.b; ++j)
-            for (int i = 1; i < g.a; ++i) {
-              const double u = i * f.u_max() / g.a, v = j * f.v_max() / g.b;
-              if (norm(f.evaluate(u, v) - c.mesh.points[g.vertex(i, j)]) <= T * diag) continue;
-              BOOST_TEST(ft_span_around(f.knots_u(), u) <= 2.0 * f.u_max() / g.a);
-              BOOST_TEST(ft_span_around(f.knots_v(), v) <= 2.0 * f.v_max() / g.b);
+          for (int J = 1; J < 2 * g.b; ++J)
+            for (int I = 1; I < 2 * g.a; ++I) {
+              if (ft_sample_error(c.mesh, to_mesh, g, f, I, J) <= T * diag) continue;
+              BOOST_TEST(ft_span_around(f.knots_u(), I * f.u_max() / (2 * g.a)) <= f.u_max() / g.a);
+              BOOST_TEST(ft_span_around(f.knots_v(), J * f.v_max() / (2 * g.b)) <= f.v_max() / g.b);
             }
         }
-        BOOST_TEST(s.tolerance.reached == reached, boost::test_tools::tolerance(1e-12));
+        BOOST_TEST(s.tolerance.reached == reached);
         BOOST_TEST(static_cast<std::size_t>(s.tolerance.patches_at_data) == above);
-        // Boundary lines: a vertex above the tolerance sits in a span of its line's curve
-        // at most one vertex spacing long.
+        // Boundary lines: a vertex or edge midpoint above the tolerance sits in a span of
+        // its line's curve at most half a vertex spacing long.
         for (std::size_t l = 0; l < s.lines.lines.size(); ++l) {
           const Boundary_line& line = s.lines.lines[l];
           const Bspline_curve& curve = s.boundary_curves.lines[l];
           if (curve.num_control_points() == 0) continue;
-          for (int i = 0; i <= line.edges(); ++i)
-            if (norm(curve.evaluate(i) - c.mesh.points[line.vertices[i]]) > T * diag)
-              BOOST_TEST(ft_span_around(curve.knots(), i) <= 1.0);
+          for (int I = 0; I <= 2 * line.edges(); ++I) {
+            const Vec3 x = curve.evaluate(0.5 * I);
+            const double e = I % 2 == 0 ? norm(x - c.mesh.points[line.vertices[I / 2]]) : to_mesh(x);
+            if (e > T * diag) BOOST_TEST(ft_span_around(curve.knots(), 0.5 * I) <= 0.5);
+          }
         }
         // The shared boundary curves keep holding: G0 at rounding level.
         const Patch_continuity cont = measure_patch_continuity(c.mesh, c.layout, s.grids, s.surfaces);
         BOOST_TEST(cont.g0.max <= 1e-9 * diag);
       }
     }
+}
+
+// One open grid patch bent by `height`: the layout of a grid without extraordinary
+// vertices is that single patch, so every feature of the height field is inside it.
+template <class Height>
+Ft_case ft_bent_sheet(std::string name, int k, Height height) {
+  Polygon_soup soup = make_open_grid(k, k, 1.0 / k, 1.0 / k);
+  for (Vec3& p : soup.points) p.z = height(p.x, p.y);
+  Quad_mesh m = make_quad_mesh(soup);
+  Patch_layout L = compute_patch_layout(m, trace_motorcycle_graph(m));
+  return {std::move(name), std::move(m), std::move(L)};
+}
+
+BOOST_AUTO_TEST_CASE(creases_and_curvature_inside_a_patch_meet_the_default_tolerance) {
+  std::vector<Ft_case> cases;
+  // A 90° crease along a grid line, one slanted across the grid (between the vertices),
+  // and a strongly curved cap (a quarter of a wave in each direction).
+  cases.push_back(ft_bent_sheet("crease on a grid line", 24, [](double x, double) { return 0.5 * std::abs(x - 0.5); }));
+  cases.push_back(
+      ft_bent_sheet("slanted crease", 24, [](double x, double y) { return 0.4 * std::abs(x + 0.37 * y - 0.61); }));
+  cases.push_back(ft_bent_sheet("curved cap", 24, [](double x, double y) {
+    return 0.3 * std::sin(3.0 * x) * std::cos(2.5 * y - 1.0);
+  }));
+  for (const Ft_case& c : cases) {
+    BOOST_TEST_CONTEXT(c.name) {
+      BOOST_TEST_REQUIRE(c.layout.patches.size() == 1u);
+      Fit_options o;
+      o.method = Fit_method::approximate;  // the default tolerance, 1e-3
+      const Patch_surfaces s = fit_bspline_patches(c.mesh, c.layout, o);
+      const Patch_surfaces in = fit_bspline_patches(c.mesh, c.layout, Fit_options{});
+      const Deviation_report dev = compute_deviation(c.mesh, s.grids, s.surfaces);
+      const double diag = quadpart_test::diagonal(c.mesh.points);
+      BOOST_TEST_MESSAGE(c.name << ": fit.max " << dev.relative(dev.both.max) << ", rms " << dev.relative(dev.both.rms)
+                                << ", " << s.surfaces[0].control_points().size() << " control points (interpolation "
+                                << in.surfaces[0].control_points().size() << "), " << s.tolerance.rounds << " rounds");
+      BOOST_TEST(s.tolerance.reached <= 1e-3);
+      BOOST_TEST(dev.both.max <= 1e-3 * diag);
+      BOOST_TEST(s.surfaces[0].control_points().size() < in.surfaces[0].control_points().size());
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_tighter_tolerance_never_deviates_more) {

@@ -31,6 +31,7 @@
 #include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/internal/banded_solve.h>
+#include <quadpart/fitting/internal/mesh_samples.h>
 #include <quadpart/fitting/point_grid.h>
 
 #include <Eigen/Dense>
@@ -50,6 +51,10 @@ struct Boundary_curve_options {
   double control_ratio = 0.25;                         //!< approximation, per line
   int min_control_points = 4;
   double smoothing = 0;
+  //! Approximation on given `line_knots` only (the tolerance-driven fit): the midpoints
+  //! of the line's edges are data too, at the half-vertex parameters, so that the curve
+  //! follows the polyline between its vertices, where the deviation samples it.
+  bool midpoints = false;
 };
 
 //! Per patch and `Side`: the boundary curve in the patch's increasing parameter on
@@ -241,7 +246,13 @@ inline Boundary_curves fit_boundary_curves(const Quad_mesh& mesh, const Boundary
       std::vector<double> knots(4, 0.0);
       knots.insert(knots.end(), interior.begin(), interior.end());
       for (int r = 0; r < 4; ++r) knots.push_back(L);
-      out.lines[l] = internal::approximating_line_on(P, line.splits, std::move(knots), o.smoothing);
+      if (o.midpoints) {  // vertex i at 2 i of 2 L + 1 points: parameter i still
+        std::vector<int> splits = line.splits;
+        for (int& q : splits) q *= 2;
+        out.lines[l] = internal::approximating_line_on(internal::with_midpoints(P), splits, std::move(knots), o.smoothing);
+      } else {
+        out.lines[l] = internal::approximating_line_on(P, line.splits, std::move(knots), o.smoothing);
+      }
     } else {
       count[l] = control_points_for(L + 1, o.control_ratio, o.min_control_points);
       out.lines[l] = internal::approximating_line(P, line.splits, count[l], o.smoothing);

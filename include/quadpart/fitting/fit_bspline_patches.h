@@ -13,6 +13,7 @@
 #include <quadpart/fitting/deviation.h>
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/internal/knot_refinement.h>
+#include <quadpart/fitting/internal/mesh_samples.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/fitting/shared_sides.h>
 #include <quadpart/layout/patch_layout.h>
@@ -68,8 +69,9 @@ struct Fit_options {
   //! diagonal; 0 turns it off (the fixed `control_ratio` fit). Otherwise the fit starts
   //! coarse, every boundary line with knots at the patch corners on it only and every
   //! surface with the knots of its boundary curves only (`control_ratio` is not used), and
-  //! refines where the data deviate (`internal::fit_to_tolerance`) until every patch meets
-  //! the tolerance or has reached its data.
+  //! refines where the surfaces deviate from the mesh (at its vertices, edge midpoints
+  //! and face centres; `internal::fit_to_tolerance`) until every patch meets the tolerance
+  //! or has reached its data.
   double tolerance = 1e-3;
   //! Called after every fitted patch (stage "fitting"; `done` of `total` patches; with a
   //! tolerance, the first fit of every patch).
@@ -80,13 +82,15 @@ struct Fit_options {
 struct Tolerance_fit {
   bool used = false;      //!< false: no tolerance applied (interpolation, or tolerance 0)
   double asked = 0;       //!< the tolerance, relative to the bounding-box diagonal
-  //! max over patches of the largest distance of a data point to its surface point at
-  //! the data point's parameter, relative to the diagonal (an upper bound on the
-  //! distance of every vertex to its surface)
+  //! max over patches of the largest distance at the samples the deviation takes
+  //! (fitting/deviation.h, `subdivision` 2): a vertex's surface point to the vertex, an
+  //! edge midpoint's or face centre's surface point to the mesh (taken exactly when above
+  //! the tolerance, bounded by a point of the mesh below it); relative to the diagonal. An
+  //! upper bound on the deviation's max (`Deviation_report::both`).
   double reached = 0;
   int rounds = 0;         //!< refinement rounds (refits after the first fit)
   int patches_at_data = 0;  //!< patches above the tolerance that reached their data
-  //! Per patch: the largest data-point distance (relative) as `reached`.
+  //! Per patch: the largest sample distance (relative) as `reached`.
   std::vector<double> patch_deviation;
 };
 
@@ -114,11 +118,15 @@ inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t to
   o.progress(e);
 }
 //! The least-squares surface of patch p with its boundary curves `b` fixed, `extra_u`,
-//! `extra_v` (patch parameters) inserted into the curves along u and along v first.
+//! `extra_v` (patch parameters) inserted into the curves along u and along v first; `d`
+//! holds `subdivision` data points per grid edge.
 inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::array<Bspline_curve, 4> b,
                                                   const Fit_options& options, const std::vector<double>& extra_u,
-                                                  const std::vector<double>& extra_v) {
-  const double tu = options.knot_merge_tolerance * d.m, tv = options.knot_merge_tolerance * d.n;
+                                                  const std::vector<double>& extra_v, int subdivision = 1) {
+  // `d` may be a finer grid than the patch's (`half_grid`: subdivision 2); the
+  // tolerance is relative to the patch's parameter length.
+  const double tu = options.knot_merge_tolerance * (d.m / subdivision),
+               tv = options.knot_merge_tolerance * (d.n / subdivision);
   for (int s : {2, 3}) insert_new_knots(b[s], extra_u, tu);
   for (int s : {0, 1}) insert_new_knots(b[s], extra_v, tv);
   // Opposite sides get one knot vector, the union of theirs; it is the surface's.
@@ -135,35 +143,55 @@ inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::arr
 //! `Fit_boundaries::shared` with `fit=approximate` and a tolerance T (absolute): the fit
 //! starts coarse (each line's curve with knots at its patch corners only, each surface
 //! with its boundary curves' knots only) and repeats, until no knot is added:
-//! - every line: the spans of its curve that hold a vertex farther than T from the curve
-//!   point at the vertex's parameter get a knot at their midpoint; a line refined is
-//!   refined for every patch on it (the sides are pieces of the line, so neighbours keep
-//!   sharing their boundary curves exactly, G0);
-//! - every patch: the u and v spans of the surface that hold an interior data point
-//!   farther than T from its surface point get a knot at their midpoint (the patch's
-//!   own knots; its boundary curves get them by knot insertion, shape unchanged);
-//! a line's spans of at most one vertex spacing and a surface's of at most two data
-//! spacings are never split (`internal::split_marked_spans`): there a patch has reached
-//! its data. (Surface spans below two spacings leave spans without data, which the
-//! ridge of `internal::coons_and_correction` holds near the Coons net: splitting down to
-//! one spacing gave lamp 4 times the RMS deviation and 9 times the max.) Then all lines and surfaces are refitted. The
-//! criterion, data point to surface point at its parameter, bounds the distance of the
-//! vertex to the surface from above. Sequential and in a fixed order: deterministic.
+//! - every line: the spans of its curve that hold a sample farther than T get a knot at
+//!   their midpoint; a line refined is refined for every patch on it (the sides are
+//!   pieces of the line, so neighbours keep sharing their boundary curves exactly, G0);
+//! - every patch: the u and v spans of the surface that hold an interior sample farther
+//!   than T get a knot at their midpoint (the patch's own knots; its boundary curves get
+//!   them by knot insertion, shape unchanged);
+//! then all lines and surfaces are refitted. The samples are those the deviation takes
+//! (fitting/deviation.h): vertices, edge midpoints and face centres of the flat mesh
+//! (`internal::half_grid`), and they are the least-squares data too (thesis 4.2.3 fits
+//! the vertices; the least squares of 3.7 fits the mesh): a smooth surface through the
+//! vertices of a crease or of a strongly curved patch still misses the flat facets between
+//! them, which is where `fit.max` was (fandisk_pmp: 6.6e-3 of the diagonal at face
+//! centres beside a 45° crease inside a patch, with every vertex within 1.3e-3). A face's
+//! sample is the point of its triangles nearest to its bilinear centre: fitted to the
+//! bilinear centre, the fit ended as far from the mesh as that centre is at non-planar
+//! quads (up to 5.1e-3 on botijo_miq, 4.0e-3 on drillhole, next to patch corners and in
+//! patches one face wide). A vertex sample is measured to its vertex, the others to the
+//! mesh (`internal::sample_distance`).
+//! A line's spans of at most half a vertex spacing and a surface's of at most one vertex
+//! spacing (two half-grid spacings) are never split (`internal::split_marked_spans`):
+//! there a patch has reached its data. (Shorter surface spans leave spans without data,
+//! which the ridge of `internal::coons_and_correction` holds near the Coons net.)
+//! Sequential and in a fixed order: deterministic.
 inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, const std::vector<Point_grid>& data,
-                             const Boundary_curve_options& bo, Patch_surfaces& out) {
+                             Boundary_curve_options bo, Patch_surfaces& out) {
   const double diagonal = bbox_diagonal(m.points), T = options.tolerance * diagonal;
   const std::size_t np = data.size(), nl = out.lines.lines.size();
   std::vector<std::vector<double>> line_knots(nl), extra_u(np), extra_v(np);
   Tolerance_fit& tf = out.tolerance;
   tf.used = true;
   tf.asked = options.tolerance;
+  bo.midpoints = true;
+  std::vector<Point_grid> half(np);
+  for (std::size_t p = 0; p < np; ++p) half[p] = half_grid(data[p]);
+  std::vector<Point_grid> line_points(nl), line_half(nl);  // a line's vertices as a grid of one row
+  for (std::size_t l = 0; l < nl; ++l) {
+    line_points[l].m = out.lines.lines[l].edges();
+    for (index_t v : out.lines.lines[l].vertices) line_points[l].points.push_back(m.points[v]);
+    line_half[l].m = 2 * line_points[l].m;
+    line_half[l].points = with_midpoints(line_points[l].points);
+  }
+  const Mesh_distance to_mesh(m, Quad_split::both_diagonals);
   const int max_rounds = 64;  // halving spans of at most 2^62 data points
   for (int round = 0;; ++round) {
     out.boundary_curves = fit_boundary_curves(m, out.lines, out.grids, bo, line_knots);
     out.surfaces.clear();
     for (std::size_t p = 0; p < np; ++p) {
       out.surfaces.push_back(
-          approximate_with_boundaries(data[p], out.boundary_curves.sides[p], options, extra_u[p], extra_v[p]));
+          approximate_with_boundaries(half[p], out.boundary_curves.sides[p], options, extra_u[p], extra_v[p], 2));
       if (round == 0) report_fitted(options, out.surfaces.size(), np);
     }
     bool refined = false;
@@ -173,10 +201,11 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
       if (line.closed || c.num_control_points() == 0) continue;
       std::vector<char> marked(c.knots().size(), 0);
       bool any = false;
-      for (int i = 0; i <= line.edges(); ++i)
-        if (norm(c.evaluate(i) - m.points[line.vertices[i]]) > T) mark_spans(c.knots(), i, marked), any = true;
+      for (int I = 0; I <= 2 * line.edges(); ++I)
+        if (sample_distance(line_half[l], line_points[l], I, 0, c.evaluate(0.5 * I), T, to_mesh) > T)
+          mark_spans(c.knots(), 0.5 * I, marked), any = true;
       if (!any) continue;
-      std::vector<double> add = split_marked_spans(c.knots(), marked, 1.0);
+      std::vector<double> add = split_marked_spans(c.knots(), marked, 0.5);
       if (add.empty()) continue;
       line_knots[l].insert(line_knots[l].end(), add.begin(), add.end());
       std::sort(line_knots[l].begin(), line_knots[l].end());
@@ -191,12 +220,13 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
       std::vector<char> mu(ku.size(), 0), mv(kv.size(), 0);
       double worst = 0;
       bool any = false;
-      for (int j = 0; j <= d.n; ++j)
-        for (int i = 0; i <= d.m; ++i) {
-          const double u = i == d.m ? s.u_max() : i * s.u_max() / d.m, v = j == d.n ? s.v_max() : j * s.v_max() / d.n;
-          const double e = norm(s.evaluate(u, v) - d(i, j));
+      const int M = 2 * d.m, N = 2 * d.n;
+      for (int J = 0; J <= N; ++J)
+        for (int I = 0; I <= M; ++I) {
+          const double u = I == M ? s.u_max() : I * s.u_max() / M, v = J == N ? s.v_max() : J * s.v_max() / N;
+          const double e = sample_distance(half[p], d, I, J, s.evaluate(u, v), T, to_mesh);
           worst = std::max(worst, e);
-          if (e <= T || i == 0 || j == 0 || i == d.m || j == d.n) continue;  // the boundary: its line's
+          if (e <= T || I == 0 || J == 0 || I == M || J == N) continue;  // the boundary: its line's
           mark_spans(ku, u, mu);
           mark_spans(kv, v, mv);
           any = true;
@@ -204,8 +234,8 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
       tf.patch_deviation[p] = diagonal > 0 ? worst / diagonal : 0.0;
       tf.patches_at_data += worst > T;
       if (!any) continue;
-      const std::vector<double> au = split_marked_spans(ku, mu, 2.0 * s.u_max() / d.m),
-                                av = split_marked_spans(kv, mv, 2.0 * s.v_max() / d.n);
+      const std::vector<double> au = split_marked_spans(ku, mu, s.u_max() / d.m),
+                                av = split_marked_spans(kv, mv, s.v_max() / d.n);
       for (auto [add, into] : {std::pair{&au, &extra_u[p]}, std::pair{&av, &extra_v[p]}}) {
         if (add->empty()) continue;
         into->insert(into->end(), add->begin(), add->end());

@@ -44,8 +44,8 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
          &Fit_options::boundaries,
          {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}},
         {{"fit_tolerance", "", "fraction of the bbox diagonal", 0, 1,
-          "fit=approximate: knots are inserted where data points deviate more than this until every patch meets "
-          "it or reaches its data (0: the fixed control_ratio fit); needs fit_boundaries=shared unless 0; "
+          "fit=approximate: knots are inserted where the surfaces deviate from the mesh (at its vertices, edge "
+          "midpoints and face centres) more than this until every patch meets it or reaches its data (0: the fixed control_ratio fit); needs fit_boundaries=shared unless 0; "
           "fit=interpolate passes through every vertex and does not use it"},
          &Fit_options::tolerance}};
     return b;
