@@ -176,7 +176,8 @@ nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::s
   add_deviation_json(f, s.deviation);
   f["continuity"] = continuity_json(s.continuity, !s.trimmed());
   // Control points per surface (in region order) and in total; with fit=approximate on
-  // quad patches the tolerance-driven fit's result (doc/command_line.md).
+  // quad patches and on bi-monotone partitions the tolerance-driven fit's result
+  // (doc/command_line.md).
   std::vector<long long> controls;
   long long total_controls = 0;
   for (const quadpart::Bspline_surface& b : s.surfaces()) {
@@ -189,6 +190,10 @@ nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::s
   if (!s.trimmed() && t.used)
     f["tolerance"] = {{"asked", t.asked}, {"reached", t.reached}, {"rounds", t.rounds},
                       {"patches_at_data", t.patches_at_data}};
+  const quadpart::Partition_tolerance& pt = s.partitions.tolerance;
+  if (s.trimmed() && pt.used)
+    f["tolerance"] = {{"asked", pt.asked}, {"reached", pt.reached}, {"rounds", pt.rounds},
+                      {"partitions_at_data", pt.partitions_at_data}};
   return f;
 }
 

@@ -160,10 +160,13 @@ BOOST_AUTO_TEST_CASE(trims_pass_through_the_boundary_grid_points) {
 
 BOOST_AUTO_TEST_CASE(parameter_correction_does_not_increase_the_rms) {
   Bimonotone_grid_case c = known_surface_case(2, 0.04);
-  Bimonotone_fit_options none;
+  // The fixed control_ratio fit (fit_tolerance 0: refinement rounds fit at the grid
+  // parameters, without corrections; test_bimonotone_tolerance.cpp).
+  Bimonotone_fit_options none, three;
   none.parameter_corrections = 0;
+  none.tolerance = three.tolerance = 0;
   Partition_surfaces r0 = fit_bimonotone_partitions(c.mesh, c.layout, none);
-  Partition_surfaces r3 = fit_bimonotone_partitions(c.mesh, c.layout);  // 3 corrections (default)
+  Partition_surfaces r3 = fit_bimonotone_partitions(c.mesh, c.layout, three);  // 3 corrections (default)
   for (std::size_t p = 0; p < 3; ++p) {
     const std::vector<double>& h = r3.partitions[p].residual_rms;
     BOOST_TEST_REQUIRE(h.size() == 4u);

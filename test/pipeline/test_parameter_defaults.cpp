@@ -15,7 +15,6 @@
 // - seed: bound by pf's path flipping only; QRG's seed (bimonotone) has no key, since
 //   it counts only with a non-default seed choice.
 // - g1: in the table, not built yet: no pipeline may bind it.
-// - fit_tolerance: bound by the quad layouts' fitting only (the table adds bimonotone).
 // - fit_boundaries: bound by the quad layouts' fitting only (the table says "with --fit").
 // - features, refine: keys of the command-line tool (examples/quadpart/), not of a
 //   library pipeline; the tool's manual table test covers them.
@@ -88,9 +87,7 @@ std::vector<Design_row> transcription() {
       // deviation: the trimmed fit of bi-monotone partitions has no shared boundary lines
       // yet (issue "Watertight CAD", item 3), so only the quad layouts' fitting binds it
       {"fit_boundaries", {{"fit", "shared"}}, ""},
-      // deviation: the table gives it to bimonotone too; the trimmed fit does not take it
-      // yet, so only the quad layouts' fitting binds it
-      {"fit_tolerance", {{"fit", "0.001"}}, "[0, 1]"},
+      {"fit_tolerance", {{"fit", "0.001"}, {"fit_bimonotone", "0.001"}}, "[0, 1]"},
       {"cad", {{"fit_bimonotone", "surfaces"}}, ""},
   };
 }

@@ -183,17 +183,25 @@ public:
   template <class Occupied, class VertexAt>
   void sample_surface(long w, long h, double su, double sv, double U, double V, int sub, Occupied occupied,
                       VertexAt vertex_at) {
+    for_each_sample(w, h, sub, occupied, [&](long r, long t) {
+      const double gi = static_cast<double>(r) / sub, gj = static_cast<double>(t) / sub;
+      const double d = to_mesh_(s_.evaluate(std::min(gi * su, U), std::min(gj * sv, V)));
+      pd_.surface_to_mesh.add(d);
+      const index_t near = vertex_at((r + sub / 2) / sub, (t + sub / 2) / sub);
+      if (near != null_index) rep_.vertex_surface_to_mesh[near] = std::max(rep_.vertex_surface_to_mesh[near], d);
+    });
+  }
+  //! The samples of (a): `f(r, t)` for every (r / sub, t / sub) in grid units, row by row,
+  //! where a cell around it is `occupied(i, j)` (also what the tolerance-driven fit of
+  //! fit_bimonotone_partitions.h checks).
+  template <class Occupied, class F>
+  static void for_each_sample(long w, long h, int sub, Occupied occupied, F f) {
     for (long t = 0; t <= sub * h; ++t)
       for (long r = 0; r <= sub * w; ++r) {
         bool inside = false;
         for (long ci = (r % sub ? r / sub : r / sub - 1); ci <= r / sub && !inside; ++ci)
           for (long cj = (t % sub ? t / sub : t / sub - 1); cj <= t / sub && !inside; ++cj) inside = occupied(ci, cj);
-        if (!inside) continue;
-        const double gi = static_cast<double>(r) / sub, gj = static_cast<double>(t) / sub;
-        const double d = to_mesh_(s_.evaluate(std::min(gi * su, U), std::min(gj * sv, V)));
-        pd_.surface_to_mesh.add(d);
-        const index_t near = vertex_at((r + sub / 2) / sub, (t + sub / 2) / sub);
-        if (near != null_index) rep_.vertex_surface_to_mesh[near] = std::max(rep_.vertex_surface_to_mesh[near], d);
+        if (inside) f(r, t);
       }
   }
   //! (b) mesh → surface: vertex v at `p`, closest point by Newton iteration from (u0, v0).

@@ -28,6 +28,9 @@
 //!   the issue asks): the closed polyline through the grid points of its boundary
 //!   vertices, a degree-1 B-spline curve in (u, v). The thesis' intersection curves are
 //!   `Trim_construction::surface_intersection`, which throws `Not_available`.
+//! - Fit to a tolerance (key `fit_tolerance`, default 1e-3 of the diagonal; 0: the fit
+//!   above only): knots are inserted, non-uniformly, where the partition's samples deviate
+//!   more than it, until it meets it or has reached its data (`internal::refine_partition`).
 //! - Deviation both ways (as deviation.h): (a) surface samples inside the trimmed region
 //!   only (grid points, edge midpoints and face centres of the partition's cells, finer
 //!   with `subdivision`) to the mesh; (b) every partition vertex to its partition's
@@ -41,14 +44,12 @@
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/closest_point.h>
 #include <quadpart/fitting/deviation.h>
+#include <quadpart/fitting/internal/knot_refinement.h>
+#include <quadpart/fitting/internal/partition_least_squares.h>
 #include <quadpart/fitting/trim_curve.h>
 #include <quadpart/mesh/make_quad_mesh.h>
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -93,6 +94,21 @@ struct Bimonotone_fit_options {
   //! Deviation samples per grid edge (≥ 2: grid points, edge midpoints, face centres).
   int subdivision = 2;
   Quad_split split = Quad_split::both_diagonals;
+  //! Key `fit_tolerance`, relative to the bounding-box diagonal; 0 turns it off (the fixed
+  //! `control_ratio` fit, as before). Otherwise the `control_ratio` fit is the start and
+  //! knots are inserted where the partition deviates more than it
+  //! (`internal::refine_partition`) until the partition meets it or has reached its data.
+  double tolerance = 1e-3;
+  //! The tolerance fit splits no knot span of at most this many data spacings (the
+  //! partition has then "reached its data" there). One: the thin-plate term holds the
+  //! spans without data, so spans may come down to half a spacing.
+  double min_span = 1;
+  //! The thin-plate weight of the tolerance fit's refinement rounds (as `smoothing`; their
+  //! data, vertices with the edge midpoints and face centres, hold the surface between
+  //! the vertices, so it only fills the rectangle outside the partition). 1e-7: fandisk_pmp
+  //! fit.max 4.3e-3 of the diagonal against 9.1e-3 with `smoothing`'s 1e-5, drillhole
+  //! RMS 2.4e-4 against 3.4e-4, and fewer control points.
+  double refinement_smoothing = 1e-7;
   //! What the CAD export writes (read by the command line, not by the fit itself).
   //! `surfaces` by default: the least-squares surfaces of neighbouring partitions miss
   //! each other by about their fitting error (percent of the diagonal on curved meshes),
@@ -109,6 +125,22 @@ struct Partition_fit {
   std::vector<int> grid_i, grid_j;            //!< their grid points
   //! RMS of |S(u_p, v_p) − P_p| after each fit: [0] the first, [k] after k corrections.
   std::vector<double> residual_rms;
+  //! With a tolerance: refinement rounds (refits after the `control_ratio` fit) and the
+  //! partition's largest deviation as the criterion measures it, relative to the diagonal
+  //! (`internal::refine_partition`; 0 without a tolerance).
+  int rounds = 0;
+  double deviation = 0;
+};
+
+//! What the tolerance-driven fit (`Bimonotone_fit_options::tolerance`) reached.
+struct Partition_tolerance {
+  bool used = false;   //!< false: tolerance 0 (the fixed `control_ratio` fit)
+  double asked = 0;    //!< the tolerance, relative to the bounding-box diagonal
+  //! max over partitions of `Partition_fit::deviation`: an upper bound on the partitions'
+  //! `fit.max` (the same surface samples, and each vertex at its parameters)
+  double reached = 0;
+  int rounds = 0;      //!< the largest number of rounds of a partition
+  int partitions_at_data = 0;  //!< partitions above the tolerance that reached their data
 };
 
 //! Surfaces (partition k ↔ surfaces[k]), their trimming curves, the per-partition fits
@@ -118,32 +150,10 @@ struct Partition_surfaces {
   std::vector<Trim_curve> trims;
   std::vector<Partition_fit> partitions;
   Deviation_report deviation;
+  Partition_tolerance tolerance;
 };
 
 namespace internal {
-
-//! Gram matrices G_d[k][k'] = ∫_0^L N_k^(d) N_k'^(d) du (d = 0, 1, 2) of a cubic with c
-//! control points, exact by 4-point Gauss–Legendre quadrature on every knot span.
-inline std::array<std::vector<double>, 3> cubic_gram(int c, Knot_form form) {
-  std::array<std::vector<double>, 3> g;
-  for (auto& x : g) x.assign(static_cast<std::size_t>(c) * c, 0.0);
-  std::vector<double> knots(c + 4);
-  for (int k = 0; k < c + 4; ++k) knots[k] = cubic_knot(form, c, k);
-  const double a = std::sqrt(3.0 / 7 - 2.0 / 7 * std::sqrt(6.0 / 5)), b = std::sqrt(3.0 / 7 + 2.0 / 7 * std::sqrt(6.0 / 5));
-  const double wa = (18 + std::sqrt(30.0)) / 36, wb = (18 - std::sqrt(30.0)) / 36;
-  const double x[4] = {-b, -a, a, b}, w[4] = {wb, wa, wa, wb};
-  const int L = c - 3;
-  for (int s = 0; s < L; ++s)
-    for (int q = 0; q < 4; ++q) {
-      const double u = s + 0.5 + 0.5 * x[q];
-      const Cubic_basis B = form == Knot_form::uniform ? uniform_cubic_basis(u, L) : general_cubic_basis(knots.data(), u, L);
-      for (int d = 0; d < 3; ++d)
-        for (int r = 0; r < 4; ++r)
-          for (int t = 0; t < 4; ++t)
-            g[d][static_cast<std::size_t>(B.first + r) * c + B.first + t] += 0.5 * w[q] * B.N[d][r] * B.N[d][t];
-    }
-  return g;
-}
 
 //! The grid development of one partition: every vertex's grid point, checked.
 struct Developed_partition {
@@ -221,76 +231,70 @@ inline std::vector<index_t> partition_boundary_loop(const Quad_mesh& m, const Bi
   return loop;
 }
 
-//! Least squares with the thin-plate term for data `points` at parameters `par`.
-class Partition_least_squares {
-public:
-  Partition_least_squares(int nu, int nv, Knot_form form, double lambda) : nu_(nu), nv_(nv), form_(form) {
-    const auto gu = cubic_gram(nu, form), gv = cubic_gram(nv, form);
-    // E = G2u ⊗ G0v + 2 G1u ⊗ G1v + G0u ⊗ G2v, unknown (k, l) at l nu + k.
-    for (int l = 0; l < nv; ++l)
-      for (int k = 0; k < nu; ++k)
-        for (int l2 = std::max(0, l - 3); l2 <= std::min(nv - 1, l + 3); ++l2)
-          for (int k2 = std::max(0, k - 3); k2 <= std::min(nu - 1, k + 3); ++k2) {
-            const std::size_t iu = static_cast<std::size_t>(k) * nu + k2, iv = static_cast<std::size_t>(l) * nv + l2;
-            const double e = gu[2][iu] * gv[0][iv] + 2 * gu[1][iu] * gv[1][iv] + gu[0][iu] * gv[2][iv];
-            if (e != 0) energy_.emplace_back(l * nu + k, l2 * nu + k2, lambda * e);
-          }
-    knots_u_.resize(nu + 4);
-    knots_v_.resize(nv + 4);
-    for (int k = 0; k < nu + 4; ++k) knots_u_[k] = cubic_knot(form, nu, k);
-    for (int k = 0; k < nv + 4; ++k) knots_v_[k] = cubic_knot(form, nv, k);
+//! The tolerance-driven fit of one partition (`Bimonotone_fit_options::tolerance`, T
+//! absolute), from its `control_ratio` fit `surface`. The criterion is what `fit.max`
+//! samples on the partition: (a) the surface samples of its cells (grid points, edge
+//! midpoints and face centres at their grid parameters, `Two_way_deviation::for_each_sample`)
+//! to the mesh and (b) every vertex to its surface point at its parameters (an upper
+//! bound on its closest-point distance). Every u and v knot span that holds a sample or
+//! vertex farther than T gets a knot at its midpoint unless it is at most `min_span` data
+//! spacings long, and the partition is refitted with the new knots (`refit`), until no
+//! sample is farther than T, no span can be split (the partition has reached its data)
+//! or 64 rounds. Where the deviation sat before (fandisk_pmp, drillhole): at surface
+//! samples on the trim boundary, edge midpoints of thin partitions (one or two cells
+//! across) above all. Between two rows of data the thin-plate term alone fixes the
+//! surface, and its S_uu part straightens the middle of a strip that curves along u, so
+//! the surface cuts the corner between the data rows (fandisk: 0.1 units off an edge
+//! midpoint whose end vertices it meets to 3e-3). Knots do not help there (the data are
+//! met); `refit` therefore fits the vertices together with the mesh points at the cells'
+//! edge midpoints and face centres, all at their grid parameters, where the deviation is
+//! sampled (the data extended to the samples; no parameter correction, which would move
+//! the vertices off them). The thin-plate term still holds the rest of the rectangle.
+template <class Occupied, class Refit>
+Bspline_surface refine_partition(Bspline_surface surface, Partition_fit& fit, const std::vector<Vec3>& pts,
+                                 const Mesh_distance& to_mesh, const Bimonotone_fit_options& o, double T,
+                                 double diagonal, long a, long b, double su, double sv, Occupied occupied, Refit refit,
+                                 double lambda) {
+  const double U = surface.u_max(), V = surface.v_max();
+  const int sub = o.subdivision;
+  std::vector<double> ku = surface.knots_u(), kv = surface.knots_v();
+  std::vector<char> mu, mv;
+  auto assess = [&](const Bspline_surface& s) {
+    mu.assign(ku.size(), 0);
+    mv.assign(kv.size(), 0);
+    double worst = 0;
+    auto flag = [&](double e, double u, double v) {
+      worst = std::max(worst, e);
+      if (e > T) {
+        mark_spans(ku, u, mu);
+        mark_spans(kv, v, mv);
+      }
+    };
+    Two_way_deviation::for_each_sample(a, b, sub, occupied, [&](long r, long t) {
+      const double gi = static_cast<double>(r) / sub, gj = static_cast<double>(t) / sub;
+      const double u = std::min(gi * su, U), v = std::min(gj * sv, V);
+      flag(to_mesh(s.evaluate(u, v)), u, v);
+    });
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      flag(norm(s.evaluate(fit.parameters[k].u, fit.parameters[k].v) - pts[k]), fit.parameters[k].u,
+           fit.parameters[k].v);
+    return worst;
+  };
+  double worst = assess(surface);
+  fit.rounds = 0;
+  while (worst > T && fit.rounds < 64) {
+    const std::vector<double> add_u = split_marked_spans(ku, mu, o.min_span * su),
+                              add_v = split_marked_spans(kv, mv, o.min_span * sv);
+    if (add_u.empty() && add_v.empty()) break;
+    for (double x : add_u) ku.insert(std::upper_bound(ku.begin(), ku.end(), x), x);
+    for (double x : add_v) kv.insert(std::upper_bound(kv.begin(), kv.end(), x), x);
+    ++fit.rounds;
+    surface = refit(Partition_least_squares(ku, kv, lambda));
+    worst = assess(surface);
   }
-
-  Bspline_surface fit(const std::vector<Vec3>& points, const std::vector<Parameter_point>& par) const {
-    const int n = nu_ * nv_;
-    // AᵀA accumulated per unknown over its 7 × 7 neighbourhood (|Δk|, |Δl| ≤ 3), then
-    // handed to Eigen once: O(data) work without a triplet per data-point product.
-    std::vector<double> band(static_cast<std::size_t>(n) * 49, 0.0);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
-    for (std::size_t p = 0; p < points.size(); ++p) {
-      const Cubic_basis bu = basis(par[p].u, nu_, knots_u_), bv = basis(par[p].v, nv_, knots_v_);
-      for (int b = 0; b < 4; ++b)
-        for (int a = 0; a < 4; ++a) {
-          const int row = (bv.first + b) * nu_ + bu.first + a;
-          const double wr = bu.N[0][a] * bv.N[0][b];
-          rhs(row, 0) += wr * points[p].x;
-          rhs(row, 1) += wr * points[p].y;
-          rhs(row, 2) += wr * points[p].z;
-          double* br = &band[static_cast<std::size_t>(row) * 49];
-          for (int d = 0; d < 4; ++d)
-            for (int c = 0; c < 4; ++c) br[(d - b + 3) * 7 + (c - a + 3)] += wr * bu.N[0][c] * bv.N[0][d];
-        }
-    }
-    std::vector<Eigen::Triplet<double>> trip(energy_);
-    trip.reserve(energy_.size() + band.size());
-    for (int row = 0; row < n; ++row) {
-      const int k = row % nu_, l = row / nu_;
-      for (int dl = -3; dl <= 3; ++dl)
-        for (int dk = -3; dk <= 3; ++dk) {
-          const double x = band[static_cast<std::size_t>(row) * 49 + (dl + 3) * 7 + dk + 3];
-          if (x != 0) trip.emplace_back(row, (l + dl) * nu_ + k + dk, x);
-        }
-    }
-    Eigen::SparseMatrix<double> M(n, n);
-    M.setFromTriplets(trip.begin(), trip.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
-    if (solver.info() != Eigen::Success)
-      throw Error("fit_bimonotone_partitions: the normal equations could not be factored");
-    const Eigen::MatrixXd x = solver.solve(rhs);
-    std::vector<Vec3> ctrl(n);
-    for (int i = 0; i < n; ++i) ctrl[i] = {x(i, 0), x(i, 1), x(i, 2)};
-    return Bspline_surface(nu_, nv_, std::move(ctrl), form_);
-  }
-
-private:
-  Cubic_basis basis(double u, int c, const std::vector<double>& knots) const {
-    return form_ == Knot_form::uniform ? uniform_cubic_basis(u, c - 3) : general_cubic_basis(knots.data(), u, c - 3);
-  }
-  int nu_, nv_;
-  Knot_form form_;
-  std::vector<Eigen::Triplet<double>> energy_;
-  std::vector<double> knots_u_, knots_v_;
-};
+  fit.deviation = diagonal > 0 ? worst / diagonal : 0.0;
+  return surface;
+}
 
 } // namespace internal
 
@@ -314,6 +318,15 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
   if (options.parameter_corrections < 0)
     throw Invalid_parameter("fit_bimonotone_partitions: parameter_corrections must be >= 0");
   if (options.subdivision < 2) throw Invalid_parameter("fit_bimonotone_partitions: subdivision must be >= 2");
+  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
+    throw Invalid_parameter("fit_bimonotone_partitions: the tolerance must be a number >= 0");
+  if (options.tolerance > 0 && options.knot_form != Knot_form::clamped)
+    throw Invalid_parameter("fit_bimonotone_partitions: a fit tolerance inserts knots and needs Knot_form::clamped "
+                            "(or tolerance 0)");
+  if (options.tolerance > 0 && !(options.min_span > 0))
+    throw Invalid_parameter("fit_bimonotone_partitions: min_span must be > 0");
+  if (options.tolerance > 0 && (!(options.refinement_smoothing > 0) || !std::isfinite(options.refinement_smoothing)))
+    throw Invalid_parameter("fit_bimonotone_partitions: refinement_smoothing must be > 0");
   const Quad_topology& t = mesh.topology;
   if (layout.face_patch.size() != static_cast<std::size_t>(t.num_faces()))
     throw Invalid_input("fit_bimonotone_partitions: face_patch has " + std::to_string(layout.face_patch.size()) +
@@ -337,6 +350,10 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
   rep.vertex_surface_to_mesh.assign(mesh.points.size(), -1.0);
   const internal::Mesh_distance to_mesh(mesh, options.split);
   std::vector<index_t> slot(mesh.points.size(), null_index);
+  const double T = options.tolerance * rep.bbox_diagonal;
+  Partition_tolerance& tol = out.tolerance;
+  tol.used = options.tolerance > 0;
+  tol.asked = options.tolerance;
 
   for (std::size_t p = 0; p < layout.patches.size(); ++p) {
     const Bimonotone_partition& P = layout.patches[p];
@@ -363,7 +380,6 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
       fit.parameters[k] = {std::min(dev.gi[k] * su, U), std::min(dev.gj[k] * sv, V)};
     }
     const double lambda = options.smoothing * static_cast<double>(pts.size()) / (U * V);
-    const internal::Partition_least_squares ls(nu, nv, options.knot_form, lambda);
     auto residual_rms = [&](const Bspline_surface& s) {
       double sum = 0;
       for (std::size_t k = 0; k < pts.size(); ++k) {
@@ -372,15 +388,62 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
       }
       return std::sqrt(sum / static_cast<double>(pts.size()));
     };
-    Bspline_surface surface = ls.fit(pts, fit.parameters);
-    fit.residual_rms.push_back(residual_rms(surface));
-    for (int it = 0; it < options.parameter_corrections; ++it) {
-      for (std::size_t k = 0; k < pts.size(); ++k) {
-        const Closest_point c = closest_point(surface, pts[k], fit.parameters[k].u, fit.parameters[k].v, options.newton);
-        fit.parameters[k] = {c.u, c.v};
+    // One fit: data at their grid parameters, then the parameter corrections.
+    auto fit_from_grid = [&](const internal::Partition_least_squares& ls) {
+      for (std::size_t k = 0; k < dev.vertices.size(); ++k)
+        fit.parameters[k] = {std::min(dev.gi[k] * su, U), std::min(dev.gj[k] * sv, V)};
+      fit.residual_rms.clear();
+      Bspline_surface s = ls.fit(pts, fit.parameters);
+      fit.residual_rms.push_back(residual_rms(s));
+      for (int it = 0; it < options.parameter_corrections; ++it) {
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+          const Closest_point c = closest_point(s, pts[k], fit.parameters[k].u, fit.parameters[k].v, options.newton);
+          fit.parameters[k] = {c.u, c.v};
+        }
+        s = ls.fit(pts, fit.parameters);
+        fit.residual_rms.push_back(residual_rms(s));
       }
-      surface = ls.fit(pts, fit.parameters);
-      fit.residual_rms.push_back(residual_rms(surface));
+      return s;
+    };
+    Bspline_surface surface = fit_from_grid(internal::Partition_least_squares(nu, nv, options.knot_form, lambda));
+
+    const int sub = options.subdivision;
+    std::vector<char> cell(static_cast<std::size_t>(P.a) * P.b, 0);
+    for (index_t f : P.faces) cell[static_cast<std::size_t>(layout.face_j[f]) * P.a + layout.face_i[f]] = 1;
+    auto occupied = [&](long i, long j) {
+      return i >= 0 && j >= 0 && i < P.a && j < P.b && cell[static_cast<std::size_t>(j) * P.a + i];
+    };
+    if (options.tolerance > 0) {
+      // The data of the refinement rounds: the vertices and the mesh points at the cells'
+      // edge midpoints and face centres, all at their grid parameters, where fit.max
+      // samples the surface (see `internal::refine_partition`).
+      std::vector<Vec3> dense = pts;
+      std::vector<Parameter_point> dense_par(pts.size());
+      std::vector<index_t> at(static_cast<std::size_t>(P.a + 1) * (P.b + 1), null_index);
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        dense_par[k] = {std::min(dev.gi[k] * su, U), std::min(dev.gj[k] * sv, V)};
+        at[static_cast<std::size_t>(dev.gj[k]) * (P.a + 1) + dev.gi[k]] = static_cast<index_t>(k);
+      }
+      auto point = [&](long i, long j) { return pts[at[static_cast<std::size_t>(j) * (P.a + 1) + i]]; };
+      auto add = [&](const Vec3& x, double gi, double gj) {
+        dense.push_back(x);
+        dense_par.push_back({std::min(gi * su, U), std::min(gj * sv, V)});
+      };
+      for (long j = 0; j <= P.b; ++j)
+        for (long i = 0; i <= P.a; ++i) {
+          const bool here = occupied(i, j);
+          if (here) add(0.25 * (point(i, j) + point(i + 1, j) + point(i, j + 1) + point(i + 1, j + 1)), i + 0.5, j + 0.5);
+          if (here || occupied(i, j - 1)) add(0.5 * (point(i, j) + point(i + 1, j)), i + 0.5, j);  // edge along u
+          if (here || occupied(i - 1, j)) add(0.5 * (point(i, j) + point(i, j + 1)), i, j + 0.5);  // edge along v
+        }
+      surface = internal::refine_partition(surface, fit, pts, to_mesh, options, T, rep.bbox_diagonal, P.a, P.b, su, sv,
+                                           occupied, [&](const internal::Partition_least_squares& ls) {
+                                             for (std::size_t k = 0; k < pts.size(); ++k) fit.parameters[k] = dense_par[k];
+                                             Bspline_surface s = ls.fit(dense, dense_par);
+                                             fit.residual_rms.assign(1, residual_rms(s));
+                                             return s;
+                                           },
+                                           options.refinement_smoothing * static_cast<double>(pts.size()) / (U * V));
     }
 
     // Trimming curve: the boundary loop through the grid points of its vertices.
@@ -395,22 +458,23 @@ inline Partition_surfaces fit_bimonotone_partitions(const Quad_mesh& mesh, const
 
     // The deviation (fitting/deviation.h): samples of the partition's closed cells only,
     // then every partition vertex from its final parameters.
-    const int sub = options.subdivision;
-    std::vector<char> cell(static_cast<std::size_t>(P.a) * P.b, 0);
-    for (index_t f : P.faces) cell[static_cast<std::size_t>(layout.face_j[f]) * P.a + layout.face_i[f]] = 1;
     // Nearest grid point of a sample, for the per-vertex colouring.
     std::vector<index_t> at_grid(static_cast<std::size_t>(P.a + 1) * (P.b + 1), null_index);
     for (std::size_t k = 0; k < dev.vertices.size(); ++k)
       at_grid[static_cast<std::size_t>(dev.gj[k]) * (P.a + 1) + dev.gi[k]] = dev.vertices[k];
     internal::Two_way_deviation two_way(to_mesh, surface, options.newton, rep.patches[p], rep);
-    two_way.sample_surface(P.a, P.b, su, sv, U, V, sub, [&](long i, long j) {
-      return i >= 0 && j >= 0 && i < P.a && j < P.b && cell[static_cast<std::size_t>(j) * P.a + i];
-    }, [&](long i, long j) { return at_grid[static_cast<std::size_t>(j) * (P.a + 1) + i]; });
+    two_way.sample_surface(P.a, P.b, su, sv, U, V, sub, occupied,
+                           [&](long i, long j) { return at_grid[static_cast<std::size_t>(j) * (P.a + 1) + i]; });
     for (std::size_t k = 0; k < pts.size(); ++k)
       two_way.add_vertex(dev.vertices[k], pts[k], fit.parameters[k].u, fit.parameters[k].v);
     two_way.finish();
 
     for (index_t v : dev.vertices) slot[v] = null_index;
+    if (tol.used) {
+      tol.reached = std::max(tol.reached, fit.deviation);
+      tol.rounds = std::max(tol.rounds, fit.rounds);
+      tol.partitions_at_data += fit.deviation > options.tolerance;
+    }
     out.surfaces.push_back(std::move(surface));
     out.trims.push_back(std::move(trim));
     out.partitions.push_back(std::move(fit));

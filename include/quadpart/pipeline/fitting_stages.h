@@ -5,7 +5,7 @@
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
 //!   `control_ratio`, `fit_boundaries`, `fit_tolerance`), the deviation both ways and G0/G1 across patch boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
-//!   partition (3.7; keys `control_ratio`, `cad`).
+//!   partition (3.7; keys `control_ratio`, `fit_tolerance`, `cad`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
 #ifndef QUADPART_PIPELINE_FITTING_STAGES_H
 #define QUADPART_PIPELINE_FITTING_STAGES_H
@@ -24,7 +24,15 @@ namespace quadpart {
 namespace internal {
 inline Parameter_info control_ratio_info() {
   return {"control_ratio", "", "control points per data point", 1e-6, 1,
-          "control points per data point along each side (fit=approximate; quad layouts only with fit_tolerance=0)"};
+          "control points per data point along each side (fit=approximate; quad layouts only with fit_tolerance=0; "
+          "bi-monotone partitions: the start of the tolerance fit)"};
+}
+inline Parameter_info fit_tolerance_info() {
+  return {"fit_tolerance", "", "fraction of the bbox diagonal", 0, 1,
+          "fit=approximate and bi-monotone partitions: knots are inserted where the fit deviates more than this "
+          "until every patch or partition meets it or reaches its data (0: the fixed control_ratio fit); quad "
+          "layouts need fit_boundaries=shared unless 0; fit=interpolate passes through every vertex and does not "
+          "use it"};
 }
 } // namespace internal
 
@@ -43,11 +51,7 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
           "patch on its own"},
          &Fit_options::boundaries,
          {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}},
-        {{"fit_tolerance", "", "fraction of the bbox diagonal", 0, 1,
-          "fit=approximate: knots are inserted where data points deviate more than this until every patch meets "
-          "it or reaches its data (0: the fixed control_ratio fit); needs fit_boundaries=shared unless 0; "
-          "fit=interpolate passes through every vertex and does not use it"},
-         &Fit_options::tolerance}};
+        {internal::fit_tolerance_info(), &Fit_options::tolerance}};
     return b;
   }
   void check() const {}
@@ -83,6 +87,7 @@ struct Bimonotone_fitting_stage : Bound_parameters<Bimonotone_fitting_stage, Bim
          &Bimonotone_fit_options::method,
          {{"approximate", Fit_method::approximate}}},
         {internal::control_ratio_info(), &Bimonotone_fit_options::control_ratio},
+        {internal::fit_tolerance_info(), &Bimonotone_fit_options::tolerance},
         {{"cad", "", "-", 0, 0,
           "brep: the CAD files hold one shell of trimmed faces per component sharing their edges (a pcurve on each "
           "face); surfaces: each partition's trimmed surface on its own"},
