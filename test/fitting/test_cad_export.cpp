@@ -552,7 +552,8 @@ BOOST_AUTO_TEST_CASE(iges_trimmed_surfaces_format) {
   // the untrimmed writer's output is unchanged by the trimmed overload's existence
   std::ostringstream plain;
   write_iges(plain, r.surfaces);
-  BOOST_TEST(plain.str().find("144,") == std::string::npos);
+  // (entity types in the directory entries: "144," also occurs inside reals of general knots)
+  BOOST_TEST(plain.str().find("     144") == std::string::npos);
   // STEP: one trimmed face per partition, one edge per straight run of its boundary
   // (L: 6 corners, staircase: 8, inverted staircase: 6)
   std::ostringstream step;

@@ -111,7 +111,9 @@ inline Brep_curve iso_polyline_curve(const Bspline_surface& s, const std::vector
     const double fixed = along_u ? p[a].v : p[a].u;
     const int c = along_u ? s.num_control_points_v() : s.num_control_points_u();
     const std::vector<double>& fk = along_u ? s.knots_v() : s.knots_u();
-    const Cubic_basis bf = general_cubic_basis(fk.data(), fixed, c - 3);
+    // General knots (the tolerance-driven fit's): the span from the knots, not from floor(u).
+    const Cubic_basis bf =
+        s.has_general_knots() ? clamped_cubic_basis(fk, fixed) : general_cubic_basis(fk.data(), fixed, c - 3);
     const int n = along_u ? s.num_control_points_u() : s.num_control_points_v();
     std::vector<Vec3> ctrl(n);
     for (int q = 0; q < n; ++q)

@@ -143,8 +143,9 @@ inline int step_iso_curve(Step_data& d, const Bspline_surface& s, bool along_v, 
   const int nu = s.num_control_points_u(), nv = s.num_control_points_v();
   const std::vector<double>& knots = along_v ? s.knots_u() : s.knots_v();
   const int c = along_v ? nu : nv;
-  const Cubic_basis b = s.knot_form() == Knot_form::uniform ? uniform_cubic_basis(t, c - 3)
-                                                             : general_cubic_basis(knots.data(), t, c - 3);
+  const Cubic_basis b = s.has_general_knots()                ? clamped_cubic_basis(knots, t)
+                        : s.knot_form() == Knot_form::uniform ? uniform_cubic_basis(t, c - 3)
+                                                              : general_cubic_basis(knots.data(), t, c - 3);
   std::string pts = "(";
   for (int q = 0; q < (along_v ? nv : nu); ++q) {
     Vec3 p;
