@@ -100,12 +100,13 @@ inline Bspline_curve iso_polyline_curve(const Bspline_surface& s, const std::vec
 } // namespace internal
 
 //! The B-rep of `fitted = fit_bimonotone_partitions(m, layout, …)` (see the file comment);
-//! `samples` ≥ 1 gap samples per mesh edge. Deterministic: ids follow the layout graph's
+//! `samples` ≥ 1 gap samples per mesh edge (32: with the tolerance fit's finer knots, 8 missed the largest
+//! gap by 3 % on 3holes, against what OpenCASCADE measures). Deterministic: ids follow the layout graph's
 //! nodes and chains, faces the partitions, shells the components.
 //! \throws Invalid_parameter when the counts differ, a chain has the same partition on
 //!         both sides, or a chain's vertex is not on its partition's trimming curve
 inline Partition_brep make_partition_brep(const Quad_mesh& m, const Bimonotone_layout& layout, const Partition_surfaces& fitted,
-                                          int samples = 8) {
+                                          int samples = 32) {
   const Quad_topology& t = m.topology;
   const std::size_t np = layout.patches.size();
   if (fitted.surfaces.size() != np || fitted.trims.size() != np)
