@@ -8,6 +8,7 @@
 // fit is far above it; the criterion an upper bound of fit.max, non-uniform knots, fewer
 // control points than vertices, monotonicity in the tolerance, tolerance 0 = the fixed fit.
 #include "fitting/bimonotone_fixtures.h"
+#include "fitting/knot_span_around.h"
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/fit_bimonotone_partitions.h>
@@ -46,14 +47,6 @@ long bt_controls(const Partition_surfaces& r) {
   return n;
 }
 
-// Length of the shortest non-empty knot span whose closed range holds x.
-double bt_span_around(const std::vector<double>& t, double x) {
-  double best = t.back() - t.front();
-  for (std::size_t k = 3; k + 4 < t.size(); ++k)
-    if (t[k + 1] > t[k] && x >= t[k] && x <= t[k + 1]) best = std::min(best, t[k + 1] - t[k]);
-  return best;
-}
-
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(fitting)
@@ -86,8 +79,8 @@ BOOST_AUTO_TEST_CASE(the_default_tolerance_is_met_on_a_curved_grid) {
     for (std::size_t k = 0; k < r.partitions[p].vertices.size(); ++k) {
       const Parameter_point q = r.partitions[p].parameters[k];
       if (norm(s.evaluate(q.u, q.v) - c.mesh.points[r.partitions[p].vertices[k]]) <= 1e-3 * diag) continue;
-      BOOST_TEST(bt_span_around(s.knots_u(), q.u) <= su * (1 + 1e-12), "partition " << p << " vertex " << k);
-      BOOST_TEST(bt_span_around(s.knots_v(), q.v) <= sv * (1 + 1e-12), "partition " << p << " vertex " << k);
+      BOOST_TEST(quadpart_test::knot_span_around(s.knots_u(), q.u) <= su * (1 + 1e-12), "partition " << p << " vertex " << k);
+      BOOST_TEST(quadpart_test::knot_span_around(s.knots_v(), q.v) <= sv * (1 + 1e-12), "partition " << p << " vertex " << k);
     }
   }
   BOOST_TEST(r.tolerance.partitions_at_data == at_data);

@@ -6,6 +6,7 @@
 // G0 of the shared boundary curves, monotonicity in the tolerance, determinism.
 #include "common/mesh_types.h"
 #include "fitting/fitting_fixtures.h"
+#include "fitting/knot_span_around.h"
 
 #include <quadpart/exceptions.h>
 #include <quadpart/fitting/deviation.h>
@@ -78,14 +79,6 @@ double ft_patch_deviation(const Quad_mesh& m, const internal::Mesh_distance& to_
   return worst;
 }
 
-// Length of the knot span around parameter x (the shorter one when x is a knot).
-double ft_span_around(const std::vector<double>& t, double x) {
-  double best = t.back() - t.front();
-  for (std::size_t k = 3; k + 4 < t.size(); ++k)
-    if (t[k + 1] > t[k] && x >= t[k] && x <= t[k + 1]) best = std::min(best, t[k + 1] - t[k]);
-  return best;
-}
-
 } // namespace
 
 BOOST_AUTO_TEST_SUITE(fitting)
@@ -121,8 +114,8 @@ BOOST_AUTO_TEST_CASE(every_patch_meets_the_tolerance_or_reaches_its_data) {
           for (int J = 1; J < 2 * g.b; ++J)
             for (int I = 1; I < 2 * g.a; ++I) {
               if (ft_sample_error(c.mesh, to_mesh, g, f, I, J) <= T * diag) continue;
-              BOOST_TEST(ft_span_around(f.knots_u(), I * f.u_max() / (2 * g.a)) <= f.u_max() / g.a);
-              BOOST_TEST(ft_span_around(f.knots_v(), J * f.v_max() / (2 * g.b)) <= f.v_max() / g.b);
+              BOOST_TEST(quadpart_test::knot_span_around(f.knots_u(), I * f.u_max() / (2 * g.a)) <= f.u_max() / g.a);
+              BOOST_TEST(quadpart_test::knot_span_around(f.knots_v(), J * f.v_max() / (2 * g.b)) <= f.v_max() / g.b);
             }
         }
         BOOST_TEST(s.tolerance.reached == reached);
@@ -136,7 +129,7 @@ BOOST_AUTO_TEST_CASE(every_patch_meets_the_tolerance_or_reaches_its_data) {
           for (int I = 0; I <= 2 * line.edges(); ++I) {
             const Vec3 x = curve.evaluate(0.5 * I);
             const double e = I % 2 == 0 ? norm(x - c.mesh.points[line.vertices[I / 2]]) : to_mesh(x);
-            if (e > T * diag) BOOST_TEST(ft_span_around(curve.knots(), 0.5 * I) <= 0.5);
+            if (e > T * diag) BOOST_TEST(quadpart_test::knot_span_around(curve.knots(), 0.5 * I) <= 0.5);
           }
         }
         // The shared boundary curves keep holding: G0 at rounding level.
