@@ -68,6 +68,16 @@ struct Enumeration_seed_options {
 };
 
 namespace internal {
+//! A visitor for an inner pf run (the seed, the fallback) that passes its progress to
+//! the enclosing pipeline's callback and nothing else.
+struct Progress_forwarder {
+  const Progress_callback* to;
+  bool stage_started(const char*, const Pipeline_state&) { return true; }
+  void stage_finished(const Stage_record&, const Pipeline_state&) {}
+  void progress(const Progress_event& e) {
+    if (*to) (*to)(e);
+  }
+};
 //! The keys of `enum` that reach its `pf` runs (seed and fallback) too.
 inline bool forwarded_to_pf(const std::string& key) {
   return key == "eta" || key == "feature_curve_angle" || key == "min_feature_length";
@@ -110,15 +120,7 @@ struct Pf_seed_stage {
     P p = pipeline;
     p.cost = s.cost;
     Cut_and_merge_state& c = s.cut_and_merge;
-    struct Capture {
-      const Progress_callback* to;
-      bool stage_started(const char*, const Pipeline_state&) { return true; }
-      void stage_finished(const Stage_record&, const Pipeline_state&) {}
-      void progress(const Progress_event& e) {
-        if (*to) (*to)(e);
-      }
-    };
-    c.pf_run = std::make_shared<Pipeline_state>(p.run(*s.mesh, Capture{&s.progress}));
+    c.pf_run = std::make_shared<Pipeline_state>(p.run(*s.mesh, internal::Progress_forwarder{&s.progress}));
     c.pf_seed_graph = c.pf_run->graph;
     const Quad_topology& t = s.topology();
     c.pf_cost = global_path_cost(c.pf_run->graph, t, s.theta, s.cost);
@@ -296,16 +298,8 @@ struct Fallback_stage {
     P p = pipeline;
     p.cost = s.cost;
     // The fallback's progress goes to the enclosing pipeline's visitor.
-    struct Forward {
-      const Progress_callback* to;
-      bool stage_started(const char*, const Pipeline_state&) { return true; }
-      void stage_finished(const Stage_record&, const Pipeline_state&) {}
-      void progress(const Progress_event& e) {
-        if (*to) (*to)(e);
-      }
-    };
     // A seeded run has run P already (Pf_seed_stage, same keys).
-    Pipeline_state f = s.cut_and_merge.pf_run ? std::move(*s.cut_and_merge.pf_run) : p.run(*s.mesh, Forward{&s.progress});
+    Pipeline_state f = s.cut_and_merge.pf_run ? std::move(*s.cut_and_merge.pf_run) : p.run(*s.mesh, internal::Progress_forwarder{&s.progress});
     s.cut_and_merge.fallback = fallback_name;
     s.cut_and_merge.reason = std::move(s.failure);
     s.failure.clear();
