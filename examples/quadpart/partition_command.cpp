@@ -103,7 +103,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Pa
           e.push_back({{"iteration", x.iteration}, {"graphs", x.graphs}, {"particles", x.separatrices},
                        {"free_in", x.free_in}, {"free_out", x.free_out}, {"t_enum_ms", x.t_enum_ms},
                        {"graphs_per_s", graphs_per_s(x.graphs, x.t_enum_ms)}, {"descent", x.descent},
-                       {"held", x.held}, {"improved", x.improved}, {"quasi_complexity", x.quasi_complexity}});
+                       {"held", x.held}, {"improved", x.improved}, {"cached", x.cached}, {"retried", x.retried}, {"quasi_complexity", x.quasi_complexity}});
       subs.push_back({{"faces", s.faces}, {"vertices", s.vertices}, {"depth", s.depth},
                       {"quasi_complexity", s.quasi_complexity}, {"particles", s.particles},
                       {"junctions", s.junctions}, {"note", s.note.empty() ? ordered_json() : ordered_json(s.note)},
@@ -154,7 +154,7 @@ static Partition_result run_motorcycle_pipeline(const quadpart::Quad_mesh& m, Pa
                      {"cmg_reason", cm.merge.cmg_settled ? ordered_json() : ordered_json(cm.merge.cmg_message)},
                      {"cmg_global_cost", cm.merge.cmg_settled ? ordered_json(cm.merge.cmg_cost) : ordered_json()},
                      {"started_from_pf", cm.merge.started_from_seed},
-                     {"descent_steps", cm.merge.descent_moves}};
+                     {"descent_steps", cm.merge.descent_moves}, {"descent_skipped", cm.merge.descent_skipped}};
     r.stages.push_back({{"name", "enumeration"}, {"global_cost", cm.converged ? cm.enumeration_cost : cm.global_cost},
                         {"paths", cm.converged ? cm.merge.graph.num_paths() : r.graph.num_paths()},
                         {"patches", cm.converged ? compute_patch_layout(m, cm.merge.graph).num_patches()

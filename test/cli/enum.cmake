@@ -48,12 +48,28 @@ if(NOT valid STREQUAL "ON" OR NOT converged STREQUAL "ON" OR NOT fallback STREQU
   message(FATAL_ERROR "unexpected cut-and-merge report: ${r}")
 endif()
 
-# Past a limit (here max_graphs = 1) the merge does not converge: the pf layout is
-# written, reported honestly (converged false, fallback "pf", the reason), and it is
-# exactly the layout of --pipeline pf with the same alpha, epsilon and eta.
+# Past a limit (here max_graphs = 1, unseeded, or a time limit) the merge does not
+# converge: the pf layout is written, reported honestly (converged false, fallback "pf",
+# the reason), and it is exactly the layout of --pipeline pf with the same alpha, epsilon
+# and eta. Seeded (the default), max_graphs = 1 ends the descent, not the merge: converged.
+file(REMOVE_RECURSE ${OUT}_mg)
+execute_process(COMMAND ${QP} partition ${OUT}_cross.off --pipeline enum --set chi=2 --set max_graphs=1 --out ${OUT}_mg
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ ${OUT}_mg/report.json r)
+string(JSON valid GET "${r}" valid)
+string(JSON converged GET "${r}" enumeration converged)
+string(JSON fallback GET "${r}" enumeration fallback)
+string(JSON graphs GET "${r}" enumeration graphs)
+if(NOT rc EQUAL 0 OR NOT valid STREQUAL "ON" OR NOT converged STREQUAL "ON" OR NOT fallback STREQUAL "NULL" OR graphs GREATER 1)
+  message(FATAL_ERROR "seeded max_graphs=1: exit ${rc}\n${out}\n${err}\n${r}")
+endif()
 foreach(limit max_graphs=1 time_limit_s=0.000000001)
+  set(seed)
+  if(limit MATCHES "^max_graphs")
+    set(seed --set enum_seed=none)
+  endif()
   file(REMOVE_RECURSE ${OUT}_fb)
-  execute_process(COMMAND ${QP} partition ${OUT}_cross.off --pipeline enum --set chi=2 --set ${limit} --out ${OUT}_fb
+  execute_process(COMMAND ${QP} partition ${OUT}_cross.off --pipeline enum --set chi=2 --set ${limit} ${seed} --out ${OUT}_fb
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "fallback (${limit}): exit ${rc}\n${out}\n${err}")

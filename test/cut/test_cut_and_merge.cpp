@@ -284,11 +284,13 @@ BOOST_AUTO_TEST_CASE(whole_mesh_enumeration_when_nothing_is_cut) {
 BOOST_AUTO_TEST_CASE(fallback_is_reported_honestly) {
   // A limit stops the merge: the layout is the pf pipeline's (same α, ε, η), valid, and
   // flagged converged = false, fallback = "pf", with the limit named.
+  // max_graphs ends only an unseeded merge so (seeded: seeded_merge_lives_within_max_graphs).
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   const Path_flipping_partition pf = partition_path_flipping(m);
   for (int which = 0; which < 2; ++which) {
     Cut_and_merge_options o;
     o.cut.chi = 2;
+    if (which == 0) o.seed.seed = Enumeration_seed::none;
     if (which == 0) o.merge.enumeration.max_graphs = 1;
     else o.merge.enumeration.time_limit_s = 1e-9;
     const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
@@ -316,6 +318,39 @@ BOOST_AUTO_TEST_CASE(fallback_is_reported_honestly) {
   } else {
     BOOST_TEST(r.merge.iterations == 1);
   }
+}
+
+BOOST_AUTO_TEST_CASE(seeded_merge_lives_within_max_graphs) {
+  // Issue 18: with a seed, max_graphs does not end the merge in the fallback. PMG/CMG leave
+  // an enumeration whose graphs could pass half of what is left to the descent; a descent
+  // enumeration gets half of what is left and, cut short, runs again held until its
+  // coordinate vectors fit in what is left.
+  // One sub-mesh per component (χ = 64), small budgets (1: only the seed): converged, no
+  // fallback, G_W never above pf, the budget never passed, and some enumeration retried.
+  std::size_t retried = 0, runs = 0;
+  for (const Named_mesh& nm : generated_meshes())
+    for (std::uint64_t budget : {1u, 16u, 64u, 256u, 4096u}) {
+      Cut_and_merge_options o;
+      o.cut.chi = 64;
+      o.merge.enumeration.max_graphs = budget;
+      const Cut_and_merge_partition r = partition_cut_and_merge(nm.mesh, o);
+      const std::string name = nm.name + " max_graphs " + std::to_string(budget);
+      ++runs;
+      BOOST_TEST(r.converged, name << ": " << r.reason);
+      BOOST_TEST(r.fallback.empty(), name);
+      BOOST_TEST(r.layout.checks.all(), name);
+      BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6, name);
+      BOOST_TEST(r.merge.graphs <= budget, name);
+      std::uint64_t sum = 0;
+      for (const Sub_mesh_enumeration& e : r.merge.enumerations) {
+        sum += e.graphs;
+        retried += e.retried;
+        if (e.retried) BOOST_TEST(e.held > 0u, name);
+      }
+      BOOST_TEST(sum == r.merge.graphs, name);
+    }
+  BOOST_TEST(runs == 20u);
+  BOOST_TEST(retried > 0u);
 }
 
 BOOST_AUTO_TEST_CASE(feature_curve_particles_follow_rho_tau_zeta) {
@@ -362,6 +397,8 @@ BOOST_AUTO_TEST_CASE(real_meshes_enumerate_without_fallback) {
   // Issue 6, "Done when": chi = 20 and 40 on the CAD and designed meshes, a valid
   // whole-mesh motorcycle graph found by enumeration (no fallback). Prints G_W(enum)
   // against G_W(pf) and n_j before/after cutting.
+  // Each run is repeated with `reuse_unchanged_sub_meshes` off: the same graph.
+  std::size_t reused = 0, fewer = 0;
   for (const std::string file :
        {"fandisk_pmp.off", "fandisk_qex.obj", "drillhole.off", "joint.obj", "bolt.obj", "chair.obj", "lamp.obj"}) {
     const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(file));
@@ -379,15 +416,32 @@ BOOST_AUTO_TEST_CASE(real_meshes_enumerate_without_fallback) {
       BOOST_TEST(r.junctions_after <= r.junctions_before);
       for (const Cut_and_merge_sub_mesh& s : r.sub_meshes)
         if (s.stop == Cut_stop::simple_enough) BOOST_TEST(s.quasi_complexity < chi);
+      // The descent's reuse of unchanged sub-meshes changes nothing but the graphs counted.
+      Cut_and_merge_options every = o;
+      every.merge.reuse_unchanged_sub_meshes = false;
+      const Cut_and_merge_partition a = partition_cut_and_merge(m, every);
+      BOOST_TEST((a.graph.edge_on_graph == r.graph.edge_on_graph), file << " chi " << chi);
+      BOOST_TEST(a.global_cost == r.global_cost);
+      BOOST_TEST(a.merge.descent_moves == r.merge.descent_moves);
+      BOOST_TEST(a.merge.enumerations.size() == r.merge.enumerations.size());
+      BOOST_TEST(r.merge.graphs <= a.merge.graphs);
+      std::size_t cached = 0;
+      for (const Sub_mesh_enumeration& e : r.merge.enumerations) cached += e.cached;
+      for (const Sub_mesh_enumeration& e : a.merge.enumerations) BOOST_TEST(!e.cached);
+      reused += cached;
+      fewer += r.merge.graphs < a.merge.graphs;
       BOOST_TEST_MESSAGE(file << " chi=" << chi << ": G_W(enum) " << r.global_cost << " (before flat removal "
                               << r.enumeration_cost << "), G_W(pf) " << pf_cost << ", n_j " << r.junctions_before
                               << " -> " << r.junctions_after << ", sub-meshes " << r.sub_meshes.size()
                               << ", iterations " << r.merge.iterations << ", graphs " << r.merge.graphs
                               << ", patches " << r.layout.num_patches() << " (pf " << pf.layout.num_patches()
                               << "), feature curves " << r.feature_particles.curves.size() << ", t_cut "
-                              << r.t_cut_ms << " ms, t_enum " << r.t_enum_ms << " ms");
+                              << r.t_cut_ms << " ms, t_enum " << r.t_enum_ms << " ms, cached " << cached << ", graphs without reuse "
+                              << a.merge.graphs);
     }
   }
+  BOOST_TEST(reused > 0u);
+  BOOST_TEST(fewer > 0u);
 }
 
 
@@ -427,21 +481,29 @@ BOOST_AUTO_TEST_CASE(pf_graph_lies_in_the_search_space) {
 BOOST_AUTO_TEST_CASE(seeded_enumeration_is_never_above_pf_on_real_meshes) {
   // Default limits, χ = 20: converged without fallback, G_W(enum) ≤ G_W(pf) + 1e-6, no
   // enumeration cut short by the bound 2^(χ+2). (neptune: in the CLI runs of the note.)
+  // Also χ = 40 (issue 18): 3holes' one sub-mesh (87 separatrices, U = 29.9) used to
+  // spend max_graphs = 10^9 graphs unseeded in PMG and fall back; PMG/CMG now leave an
+  // enumeration whose graphs could pass half of max_graphs to the descent.
   std::size_t better = 0;
   for (const auto& rm : quadpart_test::real_meshes()) {
     if (rm.file == "neptune.obj") continue;
     const Quad_mesh m = make_quad_mesh(quadpart_test::read_real_mesh(rm.file));
-    const Cut_and_merge_partition r = partition_cut_and_merge(m);
-    BOOST_TEST_REQUIRE(r.converged, rm.file << ": " << r.reason);
-    BOOST_TEST(r.fallback.empty());
-    BOOST_TEST(r.layout.checks.all(), rm.file);
-    BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6, rm.file);
-    BOOST_TEST(r.merge.most_graphs < r.merge.graph_bound, rm.file);
-    if (r.global_cost < r.pf_cost - 1e-6) ++better;
-    BOOST_TEST(r.equals_pf == (r.graph.edge_on_graph == partition_path_flipping(m).graph.edge_on_graph), rm.file);
-    BOOST_TEST_MESSAGE(rm.file << ": G_W(enum) " << r.global_cost << ", G_W(pf) " << r.pf_cost << (r.equals_pf ? " (pf's graph)" : "")
-                               << ", CMG " << (r.merge.cmg_settled ? "settled" : r.merge.cmg_message) << ", descent steps "
-                               << r.merge.descent_moves << ", most graphs " << r.merge.most_graphs << ", t_enum " << r.t_enum_ms << " ms");
+    const Motorcycle_graph pf = partition_path_flipping(m).graph;
+    for (double chi : {20.0, 40.0}) {
+      Cut_and_merge_options o;
+      o.cut.chi = chi;
+      const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
+      BOOST_TEST_REQUIRE(r.converged, rm.file << ": " << r.reason);
+      BOOST_TEST(r.fallback.empty());
+      BOOST_TEST(r.layout.checks.all(), rm.file);
+      BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6, rm.file);
+      BOOST_TEST(r.merge.most_graphs < r.merge.graph_bound, rm.file);
+      if (chi == 20.0 && r.global_cost < r.pf_cost - 1e-6) ++better;
+      BOOST_TEST(r.equals_pf == (r.graph.edge_on_graph == pf.edge_on_graph), rm.file);
+      BOOST_TEST_MESSAGE(rm.file << " chi=" << chi << ": G_W(enum) " << r.global_cost << ", G_W(pf) " << r.pf_cost << (r.equals_pf ? " (pf's graph)" : "")
+                                 << ", CMG " << (r.merge.cmg_settled ? "settled" : r.merge.cmg_message) << ", descent steps "
+                                 << r.merge.descent_moves << ", most graphs " << r.merge.most_graphs << ", t_enum " << r.t_enum_ms << " ms");
+    }
   }
   BOOST_TEST(better >= 5u);  // 7 of 13 at the time of writing
 }

@@ -86,7 +86,8 @@ BOOST_AUTO_TEST_CASE(a_fallback_reports_to_the_enclosing_visitor) {
   const Quad_mesh m = make_quad_mesh(make_l_shape(2));
   Cut_and_merge_options o;
   o.cut.chi = 2;
-  o.merge.enumeration.max_graphs = 1;  // the merge stops: pf runs as the fallback
+  o.seed.seed = Enumeration_seed::none;  // seeded, max_graphs ends the descent, not the merge
+  o.merge.enumeration.max_graphs = 1;     // the merge stops: pf runs as the fallback
   std::vector<Progress_event> events;
   std::vector<std::string> stages;
   const Cut_and_merge_partition r = partition_cut_and_merge(m, o, Recorder{&events, &stages});

@@ -51,7 +51,12 @@
 //! so G_W falls strictly with every accepted step and the descent ends; sweeps go on until
 //! one changes nothing (or `max_iterations` sweeps). When an enumeration would exceed χ,
 //! the tracks with the most candidate positions are held at their current coordinates
-//! until U ≤ χ. The result is never worse than the seed: G_W(merge) ≤ G_W(seed).
+//! until U ≤ χ. Seeded, `max_graphs` ends no merge in the fallback: PMG/CMG leave an
+//! enumeration whose graphs could pass half of what is left to the descent and stop
+//! unsettled when it is spent; each descent enumeration gets half of what is left and, cut
+//! short by it, runs again with more tracks held until its coordinate vectors fit in what is left;
+//! a sub-mesh for which nothing is left is not enumerated (`descent_skipped`). The current
+//! tracks are always a valid graph, at most the seed's G_W. The result is never worse than the seed: G_W(merge) ≤ G_W(seed).
 #ifndef QUADPART_CUT_MERGE_MOTORCYCLE_GRAPHS_H
 #define QUADPART_CUT_MERGE_MOTORCYCLE_GRAPHS_H
 
@@ -208,18 +213,34 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
     for (index_t h : incoming) extra[t.target(h)] = 1, touched.push_back(t.target(h));
     if (!incoming.empty()) eo.extra_junction_vertices = extra;
     for (index_t v : touched) extra[v] = 0;
+    // Seeded, a spent budget ends PMG/CMG, not the merge: the descent starts from the seed.
+    if (seed && res.graphs >= o.enumeration.max_graphs) {
+      res.enumerations.push_back(rec);
+      cmg_unsettled(Merge_status::max_graphs, "max_graphs spent before sub-mesh " + std::to_string(k) + " (iteration " +
+                                                  std::to_string(iteration) + ")");
+      return 0;
+    }
     if (!limits(eo, k)) return -1;
     Motorcycle_graph_enumerator e(m, bc, theta, eo);
     const Separatrix_coordinates& c = e.coordinates();
     rec.quasi_complexity = internal::enumerated_complexity(c, eo.lower_bounds, {});
     // Free particles count towards U: seeded, an enumeration above χ + 2 is left to the
     // descent, which holds tracks until U ≤ χ (the graph bound limits leaves, not the
-    // nodes of a search that prunes them all).
-    if (seed && rec.quasi_complexity > o.chi + 2) {
+    // nodes of a search that prunes them all). So is one whose coordinate vectors (and the
+    // bound) could pass half of what is left of `max_graphs` (the rest is the descent's),
+    // internal::enumerated_leaves_log2: unseeded it could only
+    // end in the fallback, while the descent starts from the seed, a valid graph, has it as
+    // the incumbent of branch-and-bound and holds tracks until its leaves fit (3holes at
+    // χ = 40: one sub-mesh of 87 separatrices, U = 29.9, spent 10^9 graphs unseeded).
+    const bool above_chi = rec.quasi_complexity > o.chi + 2;
+    const std::uint64_t left = o.enumeration.max_graphs - res.graphs, share = left - left / 2;
+    if (seed && (above_chi || internal::could_pass(internal::enumerated_leaves_log2(c, eo.lower_bounds, {}), bound, share))) {
       res.enumerations.push_back(rec);
-      cmg_unsettled(Merge_status::max_graphs, "U = " + std::to_string(rec.quasi_complexity) +
-                                                  " > chi + 2 with the free particles in sub-mesh " + std::to_string(k) +
-                                                  " (iteration " + std::to_string(iteration) + ")");
+      cmg_unsettled(Merge_status::max_graphs,
+                    "U = " + std::to_string(rec.quasi_complexity) +
+                        (above_chi ? " > chi + 2" : ": its graphs could pass half the max_graphs left (" + std::to_string(share) + ")") +
+                        " with the free particles in sub-mesh " + std::to_string(k) + " (iteration " +
+                        std::to_string(iteration) + ")");
       return 0;
     }
     const Enumeration_result r = e.optimum();

@@ -27,6 +27,11 @@ struct Merge_options {
   //! χ of the cut (4.3.2): no enumeration runs with U above χ + 2 or reaches more than
   //! 2^(χ+2) graphs; the descent holds tracks until U ≤ χ (file comment). 64: no bound.
   double chi = 64;
+  //! The seeded descent does not enumerate a sub-mesh again whose boundary and tracks are
+  //! those of its last enumeration, and offers that enumeration's optimum again
+  //! (cut/internal/descend_sub_meshes.h). false: every sub-mesh is enumerated in every
+  //! sweep; the result is the same, with more graphs (tests compare the two).
+  bool reuse_unchanged_sub_meshes = true;
   //! Called after every sub-mesh enumeration (stage "enumeration"; `done` counts the
   //! enumerations, `total` is the number of sub-meshes, `graphs` all graphs so far).
   Progress_callback progress;
@@ -39,6 +44,12 @@ struct Sub_mesh_enumeration {
   bool descent = false;      //!< an enumeration of the seeded descent (boundary held)
   index_t held = 0;          //!< separatrices held at their current coordinates (descent)
   bool improved = false;     //!< descent: the sub-mesh's tracks were replaced
+  //! descent: not enumerated again, since its boundary and tracks are those of its last
+  //! enumeration (whose optimum was offered again); `graphs` is 0
+  bool cached = false;
+  //! descent: cut short by its share of `max_graphs` (half of what was left), enumerated
+  //! again with more tracks held (`graphs` counts both runs)
+  bool retried = false;
   index_t separatrices = 0;  //!< particles enumerated (own and free)
   index_t free_in = 0;       //!< free particles entering
   index_t free_out = 0;      //!< tracks of the optimum going beyond the cut
@@ -105,6 +116,7 @@ struct Merged_motorcycle_graph {
   index_t removed_particles = 0;
   std::vector<index_t> seeds;              //!< the seeds of the particles of the result (`whole_coordinates`' order)
   index_t descent_moves = 0;               //!< sub-mesh steps of the descent that lowered G_W
+  index_t descent_skipped = 0;             //!< descent enumerations not run: max_graphs was spent
   std::uint64_t most_graphs = 0;           //!< the largest `graphs` of one enumeration
   std::uint64_t graph_bound = 0;           //!< 2^(χ+2): no enumeration may reach more
 };
