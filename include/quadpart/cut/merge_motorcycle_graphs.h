@@ -24,7 +24,10 @@
 //! enumeration of the sub-mesh it entered, and every track that ends inside a sub-mesh
 //! was placed by that sub-mesh's enumeration with all the tracks through its vertices
 //! in view, so the union is a motorcycle graph of the whole mesh; this is checked (A1–A4
-//! on the whole mesh's separatrix coordinates, and the patch layout).
+//! on the whole mesh's separatrix coordinates, and the patch layout). The union is
+//! settled only when both hold: A1–A4 are local, and on a mesh with a tunnel or a hole
+//! a union valid at every vertex can leave a patch glued to itself along a track (a band
+//! crossed by a single track); seeded, the descent then starts from the seed.
 //!
 //! Deviation (documented): the thesis' CMG enumerates "only ... free particles and
 //! linked particles" and keeps the other tracks of the sub-mesh; here every particle of
@@ -335,13 +338,22 @@ inline Merged_motorcycle_graph merge_motorcycle_graphs(const Quad_mesh& m, const
       mapped = static_cast<index_t>(w.size()) <= sep.length() && std::equal(w.begin(), w.end(), sep.halfedges.begin());
       length[s] = static_cast<index_t>(w.size());
     }
-    res.cmg_settled = mapped && whole_valid(length);
+    // A1–A4 (4.3.1) are local rules: on a mesh with a tunnel or a hole, tracks valid at
+    // every vertex can still leave a patch that meets itself along a track (a band around
+    // the tunnel crossed by one track: a rectangle glued to itself, no structured disk),
+    // and every sub-mesh enumeration chose its optimum by them alone. Such a union is no
+    // result: it must pass the layout checks as well before it is compared with the seed
+    // (otherwise it would replace a valid seed, and the merge would fail at the end).
+    const bool a1_a4 = mapped && whole_valid(length);
+    res.cmg_settled = a1_a4 && compute_patch_layout(m, internal::whole_tracks_graph(m, particles, whole, length)).checks.all();
     if (res.cmg_settled) {
       have = true;
       res.cmg_cost = internal::dequantize_cost(whole_cost(length));
     } else {
-      cmg_unsettled(Merge_status::invalid_whole_graph, mapped ? "the merged tracks are invalid (A1-A4) on the whole mesh"
-                                                              : "the merged tracks are not tracks of the whole base complex");
+      cmg_unsettled(Merge_status::invalid_whole_graph,
+                    a1_a4    ? "the merged tracks are not a valid patch layout"
+                    : mapped ? "the merged tracks are invalid (A1-A4) on the whole mesh"
+                             : "the merged tracks are not tracks of the whole base complex");
     }
   }
 
