@@ -446,14 +446,50 @@ BOOST_AUTO_TEST_CASE(seeded_enumeration_is_never_above_pf_on_real_meshes) {
   BOOST_TEST(better >= 5u);  // 7 of 13 at the time of writing
 }
 
+// The smallest creased voxel union found whose PMG/CMG union passes A1–A4 on the whole
+// mesh and yet is no valid layout (seed 641, p = 0.5: 352 faces, two components, no free
+// particle): A1–A4 are local, and a band around a tunnel crossed by a single track makes
+// one patch glued to itself along it. That union once displaced the valid pf seed (it
+// has the lower G_W) and the merge then failed at the end (pf fallback). Now CMG counts
+// as unsettled there, the descent starts from the seed: no fallback, a valid layout, and
+// G_W within pf's. Without the seed (the thesis alone) the merge has nothing valid and
+// still falls back, saying why.
+BOOST_AUTO_TEST_CASE(voxel_band_crossed_by_one_track_is_no_settled_union) {
+  const Creased_soup c = make_random_creased_voxel_union(641, 4, 2, 3, 0.5);
+  BOOST_TEST_REQUIRE(c.soup.polygons.size() == 352u);
+  const Quad_mesh m = make_quad_mesh(c.soup);
+  for (double chi : {12.0, 20.0}) {
+    Cut_and_merge_options o;
+    o.cut.chi = chi;
+    const Cut_and_merge_partition r = partition_cut_and_merge(m, o);
+    BOOST_TEST_CONTEXT("chi " << chi) {
+      BOOST_TEST(r.converged);
+      BOOST_TEST(r.fallback.empty(), r.reason);
+      BOOST_TEST(!r.merge.cmg_settled);
+      BOOST_TEST(r.merge.cmg_message == "the merged tracks are not a valid patch layout");
+      BOOST_TEST(r.merge.started_from_seed);
+      BOOST_TEST(r.merge.whole_validity.valid());
+      BOOST_TEST(r.merge.layout_valid);
+      BOOST_TEST(compute_patch_layout(m, r.merge.graph).checks.all());
+      BOOST_TEST(r.layout.checks.all());
+      BOOST_TEST(r.global_cost <= r.pf_cost + 1e-6);
+    }
+    o.seed.seed = Enumeration_seed::none;
+    const Cut_and_merge_partition thesis = partition_cut_and_merge(m, o);
+    BOOST_TEST(!thesis.converged);
+    BOOST_TEST(thesis.fallback == "pf");
+    BOOST_TEST(thesis.reason == "invalid_whole_graph: the merged tracks are not a valid patch layout");
+    BOOST_TEST(thesis.layout.checks.all());
+  }
+}
+
 BOOST_AUTO_TEST_CASE(random_voxel_unions_stay_within_chi) {
   // 50 seeded voxel unions (random boxes with holes, tunnels and removed faces; each
   // interior edge a sharp crease with probability 0.3, then two creased Catmull–Clark
   // steps: mesh/creased_catmull_clark.h), kept when they have 500–1,500 faces: χ = 12 here
   // for time (the bound is 2^14 graphs per enumeration). No enumeration beyond the
-  // bound, a valid layout, never above pf. Two seeds (20, 29) end in the pf fallback
-  // because the merged tracks are no valid layout (a known defect of the merge, also at
-  // χ = 20 and on the code before the creases): counted, and held at that number.
+  // bound, a valid layout, never above pf, no fallback (seeds 20 and 29 fell back before
+  // the union's layout was checked: voxel_band_crossed_by_one_track_is_no_settled_union).
   const double chi = 12;
   double slowest = 0;
   std::string slowest_name;
@@ -482,7 +518,7 @@ BOOST_AUTO_TEST_CASE(random_voxel_unions_stay_within_chi) {
   }
   BOOST_TEST(meshes == 50u);
   BOOST_TEST(creased == meshes);
-  BOOST_TEST(fallbacks <= 2u);
+  BOOST_TEST(fallbacks == 0u);
   BOOST_TEST_MESSAGE("random creased voxel unions: slowest cut + merge " << slowest << " ms (" << slowest_name << "), "
                                                                           << capped << " with an enumeration stopped at the bound, "
                                                                           << fallbacks << " pf fallbacks");
