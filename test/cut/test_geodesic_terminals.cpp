@@ -299,6 +299,73 @@ BOOST_AUTO_TEST_CASE(random_vertex_sets_equal_the_plain_definition) {
   BOOST_TEST(cases == 72u);
 }
 
+// The per-run lower bound of the centres' sums in groups above 2,048 members:
+// internal::sum_of_differences(v, values, prefix) is Σ_j |v − values_j| over a sorted
+// `values` with prefix sums. Against the sum itself on random inputs (fixed seed): empty,
+// one value, many equal values, v below, between, on and above the values, large ones.
+BOOST_AUTO_TEST_CASE(sum_of_differences_equals_the_brute_force_sum) {
+  std::uint64_t state = 4242;
+  auto next = [&state]() { state = state * 6364136223846793005ull + 1442695040888963407ull; return state >> 33; };
+  std::size_t cases = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::size_t n = trial == 0 ? 0 : next() % 60;
+    const std::uint64_t range = trial % 4 == 0 ? 3 : trial % 4 == 1 ? 1000 : std::uint64_t(1) << (20 + next() % 20);
+    std::vector<std::uint64_t> values(n);
+    for (auto& x : values) x = next() % range;
+    std::sort(values.begin(), values.end());
+    std::vector<std::uint64_t> prefix(n + 1, 0);
+    for (std::size_t j = 0; j < n; ++j) prefix[j + 1] = prefix[j] + values[j];
+    std::vector<std::uint64_t> probes = {0, range, range + 7};
+    for (std::uint64_t x : values) probes.push_back(x), probes.push_back(x + 1);
+    for (int q = 0; q < 5; ++q) probes.push_back(next() % (range + 1));
+    for (std::uint64_t v : probes) {
+      std::uint64_t brute = 0;
+      for (std::uint64_t x : values) brute += v > x ? v - x : x - v;
+      BOOST_TEST(internal::sum_of_differences(v, values, prefix) == brute, "trial " << trial << ", v = " << v);
+      ++cases;
+    }
+  }
+  BOOST_TEST(cases > 10000u);
+}
+
+// The branch for large groups end to end: with the group size above which the per-run
+// bound replaces the pairwise one lowered (0: every group; 16: groups on both sides of
+// it), select_terminals' search gives the terminals of the plain definition on random
+// vertex sets and on all extraordinary vertices of generated and creased voxel meshes.
+BOOST_AUTO_TEST_CASE(per_run_bounds_of_large_groups_give_the_plain_terminals) {
+  std::vector<std::pair<std::string, Quad_mesh>> meshes;
+  meshes.push_back({"box 4", make_quad_mesh(make_subdivided_box(4))});
+  meshes.push_back({"grid 9x7", make_quad_mesh(make_open_grid(9, 7, 1.0, 1.0))});
+  meshes.push_back({"torus", make_quad_mesh(make_structured_torus(12, 8, 2.0, 0.7))});
+  meshes.push_back({"voxel cross", make_quad_mesh(make_voxel_cross(1))});
+  meshes.push_back({"voxel ring", make_quad_mesh(make_voxel_ring(1))});
+  std::uint64_t state = 777;
+  auto next = [&state]() { state = state * 6364136223846793005ull + 1442695040888963407ull; return state >> 33; };
+  std::size_t cases = 0;
+  for (std::size_t limit : {std::size_t(0), std::size_t(16)})
+    for (const auto& [name, m] : meshes)
+      for (int trial = 0; trial < 8; ++trial) {
+        const index_t nv = m.topology.num_vertices();
+        std::vector<index_t> set;
+        if (trial == 0) {
+          for (index_t v = 0; v < nv; ++v)
+            if (m.topology.is_extraordinary(v)) set.push_back(v);
+        } else {
+          const std::size_t want = 2 + next() % std::min<std::uint64_t>(70, nv - 1);
+          for (std::size_t i = 0; i < want; ++i) set.push_back(static_cast<index_t>(next() % nv));
+        }
+        if (set.size() < 2) continue;
+        std::size_t runs = 0;
+        const Cut_terminals fast = internal::select_terminals_bounded(m, set, &runs, limit);
+        check_same_terminals(fast, terminals_by_full_runs(m, set),
+                             name + " trial " + std::to_string(trial) + ", groups above " + std::to_string(limit));
+        // The same terminals as with the pairwise bound (the public function's 2,048).
+        check_same_terminals(fast, select_terminals(m, set), name + " trial " + std::to_string(trial) + ", public");
+        ++cases;
+      }
+  BOOST_TEST(cases >= 70u);
+}
+
 BOOST_AUTO_TEST_CASE(fewer_than_two_extraordinary_vertices) {
   const Quad_mesh grid = make_quad_mesh(make_open_grid(3, 3));
   BOOST_TEST(!select_terminals(grid).found());

@@ -240,6 +240,16 @@ inline std::uint64_t sum_of_differences(std::uint64_t v, const std::vector<std::
   return (v * c - prefix[c]) + ((prefix[n] - prefix[c]) - v * (n - c));
 }
 
+//! Groups of more members than this bound their centres' sums per run, not per pair
+//! (file comment): the pairwise bounds take n² memory.
+constexpr std::size_t pairwise_bound_members = 2048;
+
+//! `select_terminals` with the group size above which the per-run bound is used as a
+//! parameter (`pairwise_bound_members` there; lower here only to test that branch on
+//! small inputs). The terminals do not depend on it, only the runs made.
+inline Cut_terminals select_terminals_bounded(const Quad_mesh& m, std::vector<index_t> irregular, std::size_t* runs,
+                                              std::size_t pairwise_members);
+
 } // namespace internal
 
 //! Terminals from a given set of irregular vertices (thesis 4.3.2 uses the
@@ -249,6 +259,11 @@ inline std::uint64_t sum_of_differences(std::uint64_t v, const std::vector<std::
 //! \throws Invalid_parameter for a vertex out of range,
 //!         Invalid_input when two of them are not connected
 inline Cut_terminals select_terminals(const Quad_mesh& m, std::vector<index_t> irregular, std::size_t* runs = nullptr) {
+  return internal::select_terminals_bounded(m, std::move(irregular), runs, internal::pairwise_bound_members);
+}
+
+inline Cut_terminals internal::select_terminals_bounded(const Quad_mesh& m, std::vector<index_t> irregular,
+                                                        std::size_t* runs, std::size_t pairwise_members) {
   using internal::unreachable_quanta;
   using Quanta = std::uint64_t;
   const Quad_topology& t = m.topology;
@@ -349,7 +364,7 @@ inline Cut_terminals select_terminals(const Quad_mesh& m, std::vector<index_t> i
     // Lower bounds of each member's sum from the runs made: with few members, per pair
     // max_s |d(s, x) − d(s, y)| summed over y; otherwise the weaker per run
     // max_s Σ_y |d(s, x) − d(s, y)| (sorted distances and prefix sums, O(n log n) a run).
-    const bool pairwise = n <= 2048;
+    const bool pairwise = n <= pairwise_members;
     std::vector<Quanta> bound(n, 0), values(n), prefix(n + 1), pair(pairwise ? n * n : 0, 0);
     auto raise_bounds = [&](const std::vector<Quanta>& r) {
       if (pairwise) {
