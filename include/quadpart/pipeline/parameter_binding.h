@@ -178,8 +178,8 @@ public:
   template <class M, class T, typename = std::enable_if_t<std::is_arithmetic<T>::value>>
   Parameter_binding(Parameter_info info, M Options::*outer, T M::*member)
       : Parameter_binding(std::move(info), [outer, member](Options& o) -> T& { return (o.*outer).*member; }) {}
-  //! An enum member, one name per value.
-  template <class E, typename = std::enable_if_t<std::is_enum<E>::value>>
+  //! An enum (or bool) member, one name per value.
+  template <class E, typename = std::enable_if_t<std::is_enum<E>::value || std::is_same<E, bool>::value>>
   Parameter_binding(Parameter_info info, E Options::*member, std::vector<std::pair<std::string, E>> names)
       : info_(std::move(info)) {
     info_.kind = Parameter_kind::choice;
