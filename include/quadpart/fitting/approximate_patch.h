@@ -15,6 +15,9 @@
 //! (AᵀA + λ_u L_uᵀL_u) D (BᵀB + λ_v L_vᵀL_v) = Aᵀ P B split into banded solves along
 //! u and along v (half-bandwidth 3), O(data + control points) in all.
 //! λ_u = smoothing · (m + 1) / nu makes `smoothing` independent of the data density.
+//! With all four boundaries fixed and general knots, optional tangent-continuity
+//! constraints on the first interior control rows (`cross_tangent_normals`, key `g1`;
+//! fitting/internal/cross_tangent_constraints.h).
 #ifndef QUADPART_FITTING_APPROXIMATE_PATCH_H
 #define QUADPART_FITTING_APPROXIMATE_PATCH_H
 
@@ -22,6 +25,7 @@
 #include <quadpart/fitting/bspline_curve.h>
 #include <quadpart/fitting/bspline_surface.h>
 #include <quadpart/fitting/internal/banded_solve.h>
+#include <quadpart/fitting/internal/cross_tangent_constraints.h>
 #include <quadpart/fitting/knot_form.h>
 #include <quadpart/fitting/point_grid.h>
 
@@ -61,6 +65,12 @@ struct Approximation_options {
   //! Data point (i, j) then sits at (i U / m, j V / n). Empty: the integer knots of the
   //! knot form.
   std::vector<double> knots_u, knots_v;
+  //! Optional G1 targets per `Side` (key `g1`; fitting/internal/cross_tangent_constraints.h):
+  //! one unit normal per grid point of the side, equally spaced over the side's parameter
+  //! domain, the zero vector where the side is not smooth; empty: the side is free of
+  //! them. The first interior control row next to the side then keeps its cross-boundary
+  //! differences normal to the field. Needs all four `fixed_boundary` and `knots_u`/`_v`.
+  std::array<std::vector<Vec3>, 4> cross_tangent_normals;
 };
 
 //! Control points along a side with `data_points` data points: max(minimum, round(ratio · data_points)).
@@ -148,7 +158,8 @@ inline double smoothing_weight(double smoothing, int data_points, int c) {
 //! 1e-8 the pf fit of gargoyle_quadriflow deviated 4 times more in RMS).
 inline std::vector<Vec3> coons_and_correction(const Point_grid& data, const std::vector<double>& ku,
                                               const std::vector<double>& kv, const std::vector<Cubic_basis>& bu,
-                                              const std::vector<Cubic_basis>& bv, std::vector<Vec3> D, double smoothing) {
+                                              const std::vector<Cubic_basis>& bv, std::vector<Vec3> D, double smoothing,
+                                              const std::array<std::vector<Vec3>, 4>& g1 = {}) {
   const int m = data.m, n = data.n, cu = static_cast<int>(ku.size()) - 4, cv = static_cast<int>(kv.size()) - 4;
   auto at = [&](int k, int l) -> Vec3& { return D[static_cast<std::size_t>(l) * cu + k]; };
   auto greville = [](const std::vector<double>& t, int k) {
@@ -202,8 +213,10 @@ inline std::vector<Vec3> coons_and_correction(const Point_grid& data, const std:
     for (std::size_t i = 0; i < g.size(); ++i) g.at(i, i) += mu;
     return g;
   };
-  Band_cholesky(free_normal(bu, cu, m + 1)).solve(X.data(), fv, 1, fu);
-  Band_cholesky(free_normal(bv, cv, n + 1)).solve(X.data(), fu, fu, 1);
+  const Band_cholesky Fu(free_normal(bu, cu, m + 1)), Fv(free_normal(bv, cv, n + 1));
+  Fu.solve(X.data(), fv, 1, fu);
+  Fv.solve(X.data(), fu, fu, 1);
+  apply_cross_tangent_constraints(Fu, Fv, fu, fv, cross_tangent_constraints(ku, kv, D, g1), X);
   for (int l = 0; l < fv; ++l)
     for (int k = 0; k < fu; ++k) at(k + 1, l + 1) += X[static_cast<std::size_t>(l) * fu + k];
   return D;
@@ -267,6 +280,10 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
   }
 
   const bool general = !options.knots_u.empty() || !options.knots_v.empty();
+  for (const auto& g1 : options.cross_tangent_normals)
+    if (!g1.empty() && !(general && fixed[0] && fixed[1] && fixed[2] && fixed[3]))
+      throw Invalid_parameter("approximate_patch: cross_tangent_normals (g1) need all four fixed boundaries and "
+                              "explicit knot vectors");
   std::vector<double> ku = options.knots_u, kv = options.knots_v;
   if (general) {
     if (options.knot_form != Knot_form::clamped)
@@ -336,7 +353,8 @@ inline Bspline_surface approximate_patch(const Point_grid& data, const Approxima
       if (fixed[3]) put(k, cv - 1, (*fixed[3])[k]);
     }
     if (general && fixed[0] && fixed[1] && fixed[2] && fixed[3])
-      return surface(internal::coons_and_correction(data, ku, kv, bu, bv, std::move(D), options.smoothing));
+      return surface(internal::coons_and_correction(data, ku, kv, bu, bv, std::move(D), options.smoothing,
+                                                    options.cross_tangent_normals));
     // R -= Gu D0 Gv on the free block.
     std::vector<Vec3> W(D.size());
     for (int k = 0; k < cu; ++k)
