@@ -194,6 +194,10 @@ nlohmann::ordered_json fit_json(const quadpart::Layout_surfaces& s, const std::s
   if (s.trimmed() && pt.used)
     f["tolerance"] = {{"asked", pt.asked}, {"reached", pt.reached}, {"rounds", pt.rounds},
                       {"partitions_at_data", pt.partitions_at_data}};
+  // Tangent-continuity constraints (key g1; added 2026-12-20, issue 17 item 4): only when asked.
+  const quadpart::G1_fit& g1 = s.patches.g1;
+  if (!s.trimmed() && g1.used)
+    f["g1"] = {{"asked", true}, {"sides_constrained", g1.sides_constrained}, {"control_points", g1.control_points}};
   return f;
 }
 

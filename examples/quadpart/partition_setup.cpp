@@ -31,7 +31,7 @@ const std::vector<std::string>& key_order() {
       "feature_angle", "gamma",     "alpha",        "epsilon",        "crease_angle",       "feature_curve_angle",
       "min_feature_length", "ev_clearance", "eta",  "search",         "seed",               "chi",
       "max_graphs",    "time_limit_s", "threads",   "enum_seed",      "nonflatness",    "feature_length",     "feature_neighbours",
-      "shape",         "planarity", "fit",          "control_ratio",  "fit_boundaries",     "fit_tolerance",      "cad",
+      "shape",         "planarity", "fit",          "control_ratio",  "fit_boundaries",     "fit_tolerance",      "g1",     "cad",
       "features",
       "refine"};
   return k;
@@ -140,6 +140,8 @@ Partition_setup make_partition_setup(const std::string& pipeline, const std::vec
       throw quadpart::Invalid_parameter("expected key=value, got '" + printable(a) + "'");
     s.set(a.substr(0, eq), a.substr(eq + 1));
   }
+  // Keys that contradict each other (g1 with fit=interpolate): exit 2 before any work.
+  if (fit && pipeline != "bimonotone") s.fitting.stage<quadpart::Patch_fitting_stage>().check();
   return s;
 }
 

@@ -2,7 +2,9 @@
 //! One B-spline surface per structured patch of a layout (thesis 4.2.3, "B-spline
 //! Surface Fitting"): interpolation by two-stage curve blending (the thesis' method,
 //! the default) or least-squares approximation with a reduced control grid, whose
-//! patches share the boundary control points of every side they share whole (G0).
+//! patches share the boundary control points of every side they share whole (G0), and
+//! optionally meet with tangent continuity (G1) across smooth layout boundaries (key `g1`;
+//! fitting/smooth_side_normals.h, fitting/internal/cross_tangent_constraints.h).
 #ifndef QUADPART_FITTING_FIT_BSPLINE_PATCHES_H
 #define QUADPART_FITTING_FIT_BSPLINE_PATCHES_H
 
@@ -14,8 +16,10 @@
 #include <quadpart/fitting/interpolate_patch.h>
 #include <quadpart/fitting/internal/knot_refinement.h>
 #include <quadpart/fitting/internal/mesh_samples.h>
+#include <quadpart/fitting/patch_continuity.h>
 #include <quadpart/fitting/point_grid.h>
 #include <quadpart/fitting/shared_sides.h>
+#include <quadpart/fitting/smooth_side_normals.h>
 #include <quadpart/layout/patch_layout.h>
 #include <quadpart/progress.h>
 
@@ -73,6 +77,13 @@ struct Fit_options {
   //! and face centres; `internal::fit_to_tolerance`) until every patch meets the tolerance
   //! or has reached its data.
   double tolerance = 1e-3;
+  //! Key `g1`: `approximate` with `Fit_boundaries::shared` only. Along every patch side on
+  //! a smooth layout boundary (θ at most the feature angle of the `Continuity_features`
+  //! given to the fit) the first interior control row is constrained so that the
+  //! cross-boundary tangents lie in the plane normal to the mesh's normal there
+  //! (fitting/smooth_side_normals.h), with the tolerance fit in every round (inserted knots
+  //! move the Greville abscissae, the constraints follow them).
+  bool g1 = false;
   //! Called after every fitted patch (stage "fitting"; `done` of `total` patches; with a
   //! tolerance, the first fit of every patch).
   Progress_callback progress;
@@ -94,6 +105,13 @@ struct Tolerance_fit {
   std::vector<double> patch_deviation;
 };
 
+//! What the tangent-continuity constraints (`Fit_options::g1`) did.
+struct G1_fit {
+  bool used = false;                 //!< `g1` asked (and applied)
+  std::size_t sides_constrained = 0; //!< patch sides with at least one constrained control point
+  std::size_t control_points = 0;    //!< constrained control points (one equation each; corners count twice)
+};
+
 //! The surfaces, the grids they were fitted to (patch p ↔ surfaces[p]) and the sides
 //! that pairs of patches share whole.
 struct Patch_surfaces {
@@ -105,6 +123,7 @@ struct Patch_surfaces {
   Boundary_lines lines;
   Boundary_curves boundary_curves;
   Tolerance_fit tolerance;
+  G1_fit g1;
 };
 
 namespace internal {
@@ -122,7 +141,8 @@ inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t to
 //! holds `subdivision` data points per grid edge.
 inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::array<Bspline_curve, 4> b,
                                                   const Fit_options& options, const std::vector<double>& extra_u,
-                                                  const std::vector<double>& extra_v, int subdivision = 1) {
+                                                  const std::vector<double>& extra_v, int subdivision = 1,
+                                                  const std::array<std::vector<Vec3>, 4>* g1 = nullptr) {
   // `d` may be a finer grid than the patch's (`half_grid`: subdivision 2); the
   // tolerance is relative to the patch's parameter length.
   const double tu = options.knot_merge_tolerance * (d.m / subdivision),
@@ -137,6 +157,7 @@ inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::arr
   po.knots_u = b[2].knots();
   po.knots_v = b[0].knots();
   for (int s = 0; s < 4; ++s) po.fixed_boundary[s] = b[s].control_points();
+  if (g1) po.cross_tangent_normals = *g1;
   return approximate_patch(d, po);
 }
 
@@ -167,7 +188,8 @@ inline Bspline_surface approximate_with_boundaries(const Point_grid& d, std::arr
 //! which the ridge of `internal::coons_and_correction` holds near the Coons net.)
 //! Sequential and in a fixed order: deterministic.
 inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, const std::vector<Point_grid>& data,
-                             Boundary_curve_options bo, Patch_surfaces& out) {
+                             Boundary_curve_options bo, Patch_surfaces& out,
+                             const std::vector<std::array<std::vector<Vec3>, 4>>& g1) {
   const double diagonal = bbox_diagonal(m.points), T = options.tolerance * diagonal;
   const std::size_t np = data.size(), nl = out.lines.lines.size();
   std::vector<std::vector<double>> line_knots(nl), extra_u(np), extra_v(np);
@@ -191,7 +213,8 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
     out.surfaces.clear();
     for (std::size_t p = 0; p < np; ++p) {
       out.surfaces.push_back(
-          approximate_with_boundaries(half[p], out.boundary_curves.sides[p], options, extra_u[p], extra_v[p], 2));
+          approximate_with_boundaries(half[p], out.boundary_curves.sides[p], options, extra_u[p], extra_v[p], 2,
+                                      g1.empty() ? nullptr : &g1[p]));
       if (round == 0) report_fitted(options, out.surfaces.size(), np);
     }
     bool refined = false;
@@ -253,7 +276,8 @@ inline void fit_to_tolerance(const Quad_mesh& m, const Fit_options& options, con
 
 //! `Fit_boundaries::shared`: boundary curves first, then every surface with them fixed.
 inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& layout, const Fit_options& options,
-                                       const std::vector<Point_grid>& data, Patch_surfaces& out) {
+                                       const std::vector<Point_grid>& data, Patch_surfaces& out,
+                                       const std::vector<std::array<std::vector<Vec3>, 4>>& g1) {
   const Approximation_options& ao = options.approximation;
   if (options.method == Fit_method::approximate && ao.knot_form != Knot_form::clamped)
     throw Invalid_parameter("fit_bspline_patches: fit_boundaries=shared needs Knot_form::clamped approximation");
@@ -265,7 +289,7 @@ inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& l
   bo.min_control_points = ao.min_control_points;
   bo.smoothing = ao.smoothing;
   if (options.method == Fit_method::approximate && options.tolerance > 0 && !data.empty()) {
-    fit_to_tolerance(m, options, data, bo, out);
+    fit_to_tolerance(m, options, data, bo, out, g1);
     return;
   }
   out.boundary_curves = fit_boundary_curves(m, out.lines, out.grids, bo);
@@ -274,7 +298,8 @@ inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& l
     if (options.method == Fit_method::interpolate) {
       out.surfaces.push_back(interpolate_patch(data[p], b, options.interpolation));
     } else {
-      out.surfaces.push_back(approximate_with_boundaries(data[p], std::move(b), options, {}, {}));
+      out.surfaces.push_back(
+          approximate_with_boundaries(data[p], std::move(b), options, {}, {}, 1, g1.empty() ? nullptr : &g1[p]));
     }
     report_fitted(options, out.surfaces.size(), data.size());
   }
@@ -285,17 +310,21 @@ inline void fit_with_shared_boundaries(const Quad_mesh& m, const Patch_layout& l
 //! Fits every patch of `layout`.
 //! \throws Invalid_input when a patch is not a structured grid (an invalid layout is
 //!         never fitted silently)
+//! `features` (θ per edge and the feature angle) tells smooth from feature boundaries for
+//! `Fit_options::g1` and is needed with it only.
 //! \throws Invalid_parameter when `approximation.fixed_boundary` is set (boundaries are
 //!         per patch), or with `share_boundaries` when the knot form is not clamped or two
-//!         patches choose different control counts along a shared side
-inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout& layout, const Fit_options& options = {}) {
+//!         patches choose different control counts along a shared side, or with `g1` unless
+//!         `fit=approximate`, `fit_boundaries=shared` and θ is given
+inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout& layout, const Fit_options& options = {},
+                                          const Continuity_features& features = {}) {
   const Approximation_options& ao = options.approximation;
   for (const auto& f : ao.fixed_boundary)
     if (f) throw Invalid_parameter("fit_bspline_patches: approximation.fixed_boundary is per patch and cannot be set for a layout");
   // Huge or tiny coordinates: fitted to the mesh scaled by a power of two, scaled back.
   const double scale = safe_scale(m.points);
   if (scale != 1) {
-    Patch_surfaces r = fit_bspline_patches(internal::scaled_mesh(m, scale), layout, options);
+    Patch_surfaces r = fit_bspline_patches(internal::scaled_mesh(m, scale), layout, options, features);
     internal::unscale_surfaces(r.surfaces, scale, "fit_bspline_patches");
     for (auto& sides : r.boundary_curves.sides)
       for (Bspline_curve& c : sides)
@@ -326,9 +355,37 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
       options.tolerance > 0)
     throw Invalid_parameter("fit_bspline_patches: a fit tolerance needs fit_boundaries=shared (set the tolerance "
                             "to 0 for the fixed control_ratio fit of independent patches)");
+  if (options.g1) {
+    if (options.method != Fit_method::approximate)
+      throw Invalid_parameter("g1: tangent continuity is a constraint of the least squares: it needs fit=approximate "
+                              "(fit=interpolate passes through every vertex)");
+    if (options.boundaries != Fit_boundaries::shared)
+      throw Invalid_parameter("g1: tangent continuity needs fit_boundaries=shared (both sides of a boundary share "
+                              "its curve)");
+    if (!features.theta)
+      throw Invalid_parameter("g1: the dihedral angles and the feature angle (Continuity_features) are needed to "
+                              "tell smooth boundaries");
+  }
   out.shared_sides = find_shared_sides(out.grids);
   if (options.boundaries == Fit_boundaries::shared) {
-    internal::fit_with_shared_boundaries(m, layout, options, data, out);
+    std::vector<std::array<std::vector<Vec3>, 4>> g1;
+    if (options.g1) g1 = smooth_side_normals(m, out.grids, *features.theta, features.angle);
+    internal::fit_with_shared_boundaries(m, layout, options, data, out, g1);
+    if (options.g1) {
+      out.g1.used = true;
+      for (std::size_t p = 0; p < g1.size(); ++p) {
+        const Bspline_surface& srf = out.surfaces[p];
+        if (!srf.has_general_knots()) continue;
+        for (int s = 0; s < 4; ++s) {
+          std::array<std::vector<Vec3>, 4> one;
+          one[s] = g1[p][s];
+          const std::size_t k =
+              internal::cross_tangent_constraints(srf.knots_u(), srf.knots_v(), srf.control_points(), one).size();
+          out.g1.control_points += k;
+          out.g1.sides_constrained += k > 0;
+        }
+      }
+    }
     return out;
   }
   if (options.method == Fit_method::interpolate) {

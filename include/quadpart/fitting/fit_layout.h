@@ -35,7 +35,8 @@ struct Layout_fit_options {
   //! Quad patches' deviation sampling (a partition's is `partitions.subdivision`/`split`,
   //! which also serve its parameter correction).
   Deviation_options deviation;
-  //! θ per edge and the feature angle: fills continuity's `feature_*`/`smooth_*` split.
+  //! θ per edge and the feature angle: fills continuity's `feature_*`/`smooth_*` split, and
+  //! tells the smooth boundaries of `patches.g1` (key `g1`).
   Continuity_features features;
 };
 
@@ -65,7 +66,7 @@ inline Layout_surfaces fit_layout(const Quad_mesh& mesh, const Patch_layout& lay
   Layout_surfaces r;
   r.kind = layout.kind;
   if (layout.kind == Layout_kind::quad_patches) {
-    r.patches = fit_bspline_patches(mesh, layout, options.patches);
+    r.patches = fit_bspline_patches(mesh, layout, options.patches, options.features);
     r.deviation = compute_deviation(mesh, r.patches.grids, r.patches.surfaces, options.deviation);
     r.continuity = measure_patch_continuity(mesh, layout, r.patches.grids, r.patches.surfaces, options.features);
   } else {

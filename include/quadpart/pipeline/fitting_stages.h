@@ -3,7 +3,8 @@
 //! CAD surfaces. Both run the one fitting entry, `fit_layout` (fitting/fit_layout.h),
 //! and differ only in their keys: each pipeline binds the options of its layout kind.
 //! - `Patch_fitting_stage`: one bicubic B-spline per quad patch (4.2.3; keys `fit`,
-//!   `control_ratio`, `fit_boundaries`, `fit_tolerance`), the deviation both ways and G0/G1 across patch boundaries;
+//!   `control_ratio`, `fit_boundaries`, `fit_tolerance`, `g1`), the deviation both ways and G0/G1 across patch
+//!   boundaries;
 //! - `Bimonotone_fitting_stage`: trimmed least-squares surfaces per bi-monotone
 //!   partition (3.7; keys `control_ratio`, `fit_tolerance`, `cad`).
 //! Neither fits an invalid layout: the stage then sets `Pipeline_state::failure`.
@@ -11,6 +12,7 @@
 #define QUADPART_PIPELINE_FITTING_STAGES_H
 
 #include <quadpart/fitting/fit_layout.h>
+#include <quadpart/partition_path_flipping.h>
 #include <quadpart/pipeline/pipeline.h>
 #include <quadpart/pipeline/pipeline_state.h>
 
@@ -52,10 +54,22 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
           "patch on its own"},
          &Fit_options::boundaries,
          {{"shared", Fit_boundaries::shared}, {"independent", Fit_boundaries::independent}}},
-        {internal::fit_tolerance_info(), &Fit_options::tolerance}};
+        {internal::fit_tolerance_info(), &Fit_options::tolerance},
+        {{"g1", "", "-", 0, 0,
+          "fit=approximate: tangent continuity across smooth layout boundaries (dihedral angle at most "
+          "feature_angle): the cross-boundary tangents of both surfaces held in the plane normal to the mesh there"},
+         &Fit_options::g1,
+         {{"true", true}, {"false", false}}}};
     return b;
   }
-  void check() const {}
+  //! \throws Invalid_parameter when `g1` is asked with interpolation or independent boundaries
+  void check() const {
+    if (options.g1 && options.method != Fit_method::approximate)
+      throw Invalid_parameter("parameter 'g1': tangent continuity needs fit=approximate (fit=interpolate passes "
+                              "through every vertex)");
+    if (options.g1 && options.boundaries != Fit_boundaries::shared)
+      throw Invalid_parameter("parameter 'g1': tangent continuity needs fit_boundaries=shared");
+  }
   bool applies(const Pipeline_state& s) const {
     return s.has_graph && s.layout.kind == Layout_kind::quad_patches && s.failure.empty();
   }
@@ -67,6 +81,8 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
     Layout_fit_options o;
     o.patches = options;
     o.patches.progress = s.progress;
+    // The smooth boundaries of `g1`: θ of the pipeline, the library's feature angle.
+    if (options.g1) o.features = Continuity_features{&s.theta, Feature_coverage_options().angle};
     static_cast<Layout_surfaces&>(s.fitting) = fit_layout(*s.mesh, s.layout, o);
     s.fitting.fitted = true;
     record.name = name;
