@@ -49,6 +49,18 @@ foreach(method interpolate approximate)
   add_test(NAME cli_partition_fit_${method} COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMETHOD=${method}
     -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off -DOUT=${OUT}/fit_${method} -P ${CMAKE_CURRENT_SOURCE_DIR}/fit.cmake)
 endforeach()
+# g1 (tangent continuity, fit=approximate only): an error where it does not apply, naming the key.
+add_test(NAME cli_partition_g1_interpolate_is_an_error COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;mcg\;--fit\;--set\;g1=true\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=g1
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_g1_bimonotone_is_an_error COMMAND ${CMAKE_COMMAND} -DQP=${QP}
+  -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;bimonotone\;--fit\;--set\;g1=true\;--out\;${OUT}/p -DEXPECT_RC=2
+  -DEXPECT_TEXT=parameter\ 'g1'\ has\ no\ effect -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_partition_g1_report COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
+  -DARGS=partition\;--pipeline\;mcg\;--fit\;--set\;fit=approximate\;--set\;g1=true\;--out\;${OUT}/g1
+  -DEXPECT_RC=0 -DEXPECT_TEXT=B-spline\ surfaces\ (approximate) -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli_partition_key_of_other_pipeline COMMAND ${CMAKE_COMMAND} -DQP=${QP} -DMESH=${QUADPART_DATA_DIR}/fandisk_pmp.off
   -DARGS=partition\;--pipeline\;mcg\;--set\;gamma=0.1\;--out\;${OUT}/p -DEXPECT_RC=2 -DEXPECT_TEXT=no\ effect
   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

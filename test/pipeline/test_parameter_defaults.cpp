@@ -14,7 +14,8 @@
 //   defaults to it; the table's `interpolate` is the quad layouts' default.
 // - seed: bound by pf's path flipping only; QRG's seed (bimonotone) has no key, since
 //   it counts only with a non-default seed choice.
-// - g1: in the table, not built yet: no pipeline may bind it.
+// - g1: the table says fit=approximate; bound by the quad layouts' fitting only (the
+//   bi-monotone partitions' trimmed least squares has no tangent constraint yet).
 // - fit_boundaries: bound by the quad layouts' fitting only (the table says "with --fit").
 // - features, refine: keys of the command-line tool (examples/quadpart/), not of a
 //   library pipeline; the tool's manual table test covers them.
@@ -88,12 +89,14 @@ std::vector<Design_row> transcription() {
       // yet (issue "Watertight CAD", item 3), so only the quad layouts' fitting binds it
       {"fit_boundaries", {{"fit", "shared"}}, ""},
       {"fit_tolerance", {{"fit", "0.001"}, {"fit_bimonotone", "0.001"}}, "[0, 1]"},
+      // deviation: quad layouts only, see the file comment
+      {"g1", {{"fit", "false"}}, "true, false"},
       {"cad", {{"fit_bimonotone", "surfaces"}}, ""},
   };
 }
 
 // The table's keys that no pipeline binds yet (see the file comment).
-const std::vector<std::string> not_built = {"g1", "features", "refine"};
+const std::vector<std::string> not_built = {"features", "refine"};
 
 template <class P, std::size_t... I>
 void check_stages(const P& p, std::index_sequence<I...>) {
