@@ -141,7 +141,7 @@ Partition_setup make_partition_setup(const std::string& pipeline, const std::vec
     s.set(a.substr(0, eq), a.substr(eq + 1));
   }
   // Keys that contradict each other (g1 with fit=interpolate): exit 2 before any work.
-  if (fit && pipeline != "bimonotone") s.fitting.stage<quadpart::Patch_fitting_stage>().check();
+  if (fit && pipeline != "bimonotone") quadpart::check_g1_applies(s.fitting.stage<quadpart::Patch_fitting_stage>().options);
   return s;
 }
 

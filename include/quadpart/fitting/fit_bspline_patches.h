@@ -126,6 +126,18 @@ struct Patch_surfaces {
   G1_fit g1;
 };
 
+//! `Fit_options::g1` needs `fit=approximate` and `fit_boundaries=shared`.
+//! \throws Invalid_parameter naming the key otherwise
+inline void check_g1_applies(const Fit_options& options) {
+  if (!options.g1) return;
+  if (options.method != Fit_method::approximate)
+    throw Invalid_parameter("parameter 'g1': tangent continuity is a constraint of the least squares: it needs "
+                            "fit=approximate (fit=interpolate passes through every vertex)");
+  if (options.boundaries != Fit_boundaries::shared)
+    throw Invalid_parameter("parameter 'g1': tangent continuity needs fit_boundaries=shared (both sides of a "
+                            "boundary share its curve)");
+}
+
 namespace internal {
 inline void report_fitted(const Fit_options& o, std::size_t done, std::size_t total) {
   if (!o.progress) return;
@@ -356,12 +368,7 @@ inline Patch_surfaces fit_bspline_patches(const Quad_mesh& m, const Patch_layout
     throw Invalid_parameter("fit_bspline_patches: a fit tolerance needs fit_boundaries=shared (set the tolerance "
                             "to 0 for the fixed control_ratio fit of independent patches)");
   if (options.g1) {
-    if (options.method != Fit_method::approximate)
-      throw Invalid_parameter("g1: tangent continuity is a constraint of the least squares: it needs fit=approximate "
-                              "(fit=interpolate passes through every vertex)");
-    if (options.boundaries != Fit_boundaries::shared)
-      throw Invalid_parameter("g1: tangent continuity needs fit_boundaries=shared (both sides of a boundary share "
-                              "its curve)");
+    check_g1_applies(options);
     if (!features.theta)
       throw Invalid_parameter("g1: the dihedral angles and the feature angle (Continuity_features) are needed to "
                               "tell smooth boundaries");

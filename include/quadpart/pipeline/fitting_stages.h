@@ -62,14 +62,9 @@ struct Patch_fitting_stage : Bound_parameters<Patch_fitting_stage, Fit_options> 
          {{"true", true}, {"false", false}}}};
     return b;
   }
-  //! \throws Invalid_parameter when `g1` is asked with interpolation or independent boundaries
-  void check() const {
-    if (options.g1 && options.method != Fit_method::approximate)
-      throw Invalid_parameter("parameter 'g1': tangent continuity needs fit=approximate (fit=interpolate passes "
-                              "through every vertex)");
-    if (options.g1 && options.boundaries != Fit_boundaries::shared)
-      throw Invalid_parameter("parameter 'g1': tangent continuity needs fit_boundaries=shared");
-  }
+  //! Every admitted value passes; `g1` with interpolation is refused by the fit itself
+  //! (`check_g1_applies`), as the combination of two keys.
+  void check() const {}
   bool applies(const Pipeline_state& s) const {
     return s.has_graph && s.layout.kind == Layout_kind::quad_patches && s.failure.empty();
   }
