@@ -58,7 +58,7 @@ execute_process(COMMAND ${QP} partition ${OUT}_cross.off --pipeline enum --set c
 file(READ ${OUT}_mg/report.json r)
 string(JSON valid GET "${r}" valid)
 string(JSON converged GET "${r}" enumeration converged)
-string(JSON fallback GET "${r}" enumeration fallback)
+string(JSON fallback TYPE "${r}" enumeration fallback)
 string(JSON graphs GET "${r}" enumeration graphs)
 if(NOT rc EQUAL 0 OR NOT valid STREQUAL "ON" OR NOT converged STREQUAL "ON" OR NOT fallback STREQUAL "NULL" OR graphs GREATER 1)
   message(FATAL_ERROR "seeded max_graphs=1: exit ${rc}\n${out}\n${err}\n${r}")
