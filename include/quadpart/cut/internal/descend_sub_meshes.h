@@ -128,6 +128,23 @@ int descend_sub_meshes(const Quad_mesh& m, const std::vector<double>& theta, con
     Sub_mesh_enumeration rec;
   };
   std::vector<Cached> cache(num_parts);
+  // Offers a sub-mesh optimum (its local track lengths `best`, tracks that exit held):
+  // taken when it lowers G_W and the whole graph stays valid (A1–A4, patch layout).
+  auto offer = [&](const std::vector<index_t>& best, const std::vector<char>& exits,
+                   const std::vector<index_t>& piece_particle, const std::vector<index_t>& offset) {
+    std::vector<index_t> next = length;
+    for (std::size_t i = 0; i < best.size(); ++i)
+      if (!exits[i]) next[piece_particle[i]] = offset[i] + best[i];
+    const std::int64_t cost = whole_tracks_cost(t, whole, next, theta, cp);
+    if (!(cost < current && check_whole_tracks(m, whole, next, scratch).valid() &&
+          compute_patch_layout(m, whole_tracks_graph(m, particles, whole, next)).checks.all()))
+      return false;
+    length = std::move(next);
+    current = cost;
+    entering_stale = true;
+    ++res.descent_moves;
+    return true;
+  };
   // Holds the separatrices with the most candidate positions, one by one, at their
   // current coordinates x until U ≤ u_max (with `leaves`: until the coordinate vectors
   // within the bounds are at most 2^u_max, enumerated_leaves_log2).
@@ -180,19 +197,8 @@ int descend_sub_meshes(const Quad_mesh& m, const std::vector<double>& theta, con
         if (!ca.enumerated) continue;
         Sub_mesh_enumeration rec = ca.rec;
         rec.iteration = iteration, rec.graphs = 0, rec.cached = true, rec.improved = false;
-        if (ca.step) {
-          std::vector<index_t> next = length;
-          for (index_t i = 0; i < n; ++i)
-            if (!exits[i]) next[piece_particle[i]] = offset[i] + ca.best[i];
-          const std::int64_t cost = whole_tracks_cost(t, whole, next, theta, cp);
-          if (cost < current && check_whole_tracks(m, whole, next, scratch).valid() &&
-              compute_patch_layout(m, whole_tracks_graph(m, particles, whole, next)).checks.all()) {
-            length = std::move(next);
-            current = cost;
-            changed = rec.improved = true, entering_stale = true;
-            ++res.descent_moves;
-          }
-        }
+        if (ca.step) rec.improved = offer(ca.best, exits, piece_particle, offset);
+        changed = changed || rec.improved;
         rec.t_enum_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         res.t_enum_ms += rec.t_enum_ms;
         res.enumerations.push_back(rec);
@@ -287,25 +293,15 @@ int descend_sub_meshes(const Quad_mesh& m, const std::vector<double>& theta, con
         return -1;
       }
       // A search cut short by the graph bound or max_graphs proves nothing: no step.
-      if (r.converged && r.best != x) {
-        std::vector<index_t> next = length;
-        for (index_t i = 0; i < n; ++i)
-          if (!exits[i]) next[piece_particle[i]] = offset[i] + c.position(i, r.best[i]);
-        const std::int64_t cost = whole_tracks_cost(t, whole, next, theta, cp);
-        if (cost < current && check_whole_tracks(m, whole, next, scratch).valid() &&
-            compute_patch_layout(m, whole_tracks_graph(m, particles, whole, next)).checks.all()) {
-          length = std::move(next);
-          current = cost;
-          changed = rec.improved = true, entering_stale = true;
-          ++res.descent_moves;
-        }
+      ca.step = r.converged && r.best != x;
+      if (ca.step) {
+        for (index_t i = 0; i < n; ++i) ca.best.push_back(c.position(i, r.best[i]));
+        rec.improved = offer(ca.best, exits, piece_particle, offset);
+        changed = changed || rec.improved;
       }
       // A result that depended on what was left of max_graphs is not reused.
       ca.have = !again && (r.converged || eo.max_graphs == bound);
       ca.enumerated = true, ca.rec = rec;
-      ca.step = r.converged && r.best != x;
-      if (ca.step)
-        for (index_t i = 0; i < n; ++i) ca.best.push_back(c.position(i, r.best[i]));
       rec.t_enum_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
       res.t_enum_ms += rec.t_enum_ms;
       res.enumerations.push_back(rec);
